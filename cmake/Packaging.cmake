@@ -1,0 +1,11 @@
+# CPack: a Debian package with the desktop entry, icon and AppStream metadata.
+set(CPACK_PACKAGE_NAME "exosuit-workbench")
+set(CPACK_PACKAGE_VENDOR "Exosuit Workbench developers")
+set(CPACK_PACKAGE_CONTACT "Exosuit Workbench developers <exosuit-workbench@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_VERSION "${PROJECT_VERSION}")
+set(CPACK_GENERATOR "DEB")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)

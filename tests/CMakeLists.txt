@@ -1,0 +1,42 @@
+# Every tests/engine/test_<name>.cpp is one GoogleTest program linked to exo_engine;
+# every tests/widgets/test_<name>.cpp one GUI test program linked to exo_widgets (run under Xvfb);
+# every tests/bench/bench_<name>.cpp one Google Benchmark program (built, not run by ctest).
+file(GLOB EXO_ENGINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_*.cpp)
+# Readers, signal stage and bad-input tests (test_io_*, test_signal_*, test_bad_*) also run
+# under ASan + UBSan (label "sanitize", target exo_sanitized_tests).
+add_custom_target(exo_sanitized_tests)
+foreach(src ${EXO_ENGINE_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  set(labels engine)
+  if(name MATCHES "^test_(io|signal|bad)_")
+    list(APPEND labels sanitize)
+    set(sanitized TRUE)
+  else()
+    set(sanitized FALSE)
+  endif()
+  if(EXO_SANITIZE AND NOT sanitized)
+    continue()
+  endif()
+  exo_add_test(NAME engine_${name} SOURCES ${src} LIBS exo_engine LABELS ${labels})
+  if(sanitized)
+    add_dependencies(exo_sanitized_tests engine_${name})
+  endif()
+endforeach()
+
+if(EXO_BUILD_GUI AND TARGET exo_widgets)
+  file(GLOB EXO_WIDGET_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/test_*.cpp)
+  foreach(src ${EXO_WIDGET_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    exo_add_test(NAME gui_${name} SOURCES ${src} LIBS exo_widgets exo_app Qt6::Test LABELS gui)
+    set_tests_properties(gui_${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 600)
+  endforeach()
+endif()
+
+if(EXO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB EXO_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+  foreach(src ${EXO_BENCHES})
+    get_filename_component(name ${src} NAME_WE)
+    exo_add_benchmark(NAME ${name} SOURCES ${src} LIBS exo_engine)
+  endforeach()
+endif()

@@ -1,0 +1,4 @@
+#pragma once
+namespace exo::widgets {
+const char* libraryName();
+}  // namespace exo::widgets
