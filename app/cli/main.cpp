@@ -4,27 +4,32 @@
 #include "exo/error.hpp"
 
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <iostream>
 
 namespace exo::cli {
 
-const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {
-      {"inspect", "print what was read from gait files (labels, rates, plates, events)",
-       &cmdInspect},
-      {"kinematics", "write joint and segment angles per stride (101 rows) as CSV", &cmdKinematics},
-  };
+static std::vector<Command>& registry() {
+  static std::vector<Command> list;
   return list;
 }
+
+bool registerCommand(Command c) {
+  auto& list = registry();
+  auto pos = list.begin();
+  while (pos != list.end() && pos->order <= c.order) ++pos;
+  list.insert(pos, std::move(c));
+  return true;
+}
+
+const std::vector<Command>& commands() { return registry(); }
 
 }  // namespace exo::cli
 
 static void usage(std::ostream& os) {
   os << "usage: exosuit <command> [options]\n\ncommands:\n";
   for (const auto& c : exo::cli::commands())
-    os << "  " << c.name << std::string(14 - std::strlen(c.name), ' ') << c.summary << "\n";
+    os << "  " << c.name << std::string(c.name.size() < 14 ? 14 - c.name.size() : 1, ' ') << c.summary << "\n";
   os << "\n`exosuit <command> --help` describes a command's options.\n";
 }
 
