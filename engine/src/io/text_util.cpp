@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 
@@ -210,22 +211,21 @@ bool isPelvisLabel(const std::string& label) {
 
 bool isAsis(const std::string& l) { return l.find("asi") != std::string::npos; }
 bool isPsis(const std::string& l) {
-  return l.find("psi") != std::string::npos || l.find("sacr") != std::string::npos ||
-         l == "s2";
+  return l.find("psi") != std::string::npos || l.find("sacr") != std::string::npos || l == "s2";
 }
 
-/// Side of a label from its prefix/suffix: 'R', 'L' or 0, and the label without the side.
+/// Side of a label from its prefix/suffix: 'R', 'L' or 0; `rest` is the label without side.
 char sideOf(const std::string& label, std::string& rest) {
   const std::size_t n = label.size();
-  if (n >= 3 && (label[1] == '.' || label[1] == '_') && (label[0] == 'R' || label[0] == 'L' ||
-                                                         label[0] == 'r' || label[0] == 'l')) {
-    rest = label.substr(2);
-    return static_cast<char>(label[0] == 'r' || label[0] == 'R' ? 'R' : 'L');
+  auto isR = [](char c) { return c == 'R' || c == 'r'; };
+  auto isL = [](char c) { return c == 'L' || c == 'l'; };
+  if (n >= 3 && (label[1] == '.' || label[1] == '_') && (isR(label[0]) || isL(label[0]))) {
+    rest = label.substr(1);
+    return isR(label[0]) ? 'R' : 'L';
   }
-  if (n >= 3 && label[n - 2] == '_' && (label[n - 1] == 'r' || label[n - 1] == 'l' ||
-                                        label[n - 1] == 'R' || label[n - 1] == 'L')) {
-    rest = label.substr(0, n - 2);
-    return static_cast<char>(label[n - 1] == 'r' || label[n - 1] == 'R' ? 'R' : 'L');
+  if (n >= 3 && label[n - 2] == '_' && (isR(label[n - 1]) || isL(label[n - 1]))) {
+    rest = label.substr(0, n - 1);
+    return isR(label[n - 1]) ? 'R' : 'L';
   }
   if (n >= 3 && (label[0] == 'R' || label[0] == 'L') && label[1] >= 'A' && label[1] <= 'Z') {
     rest = label.substr(1);
@@ -234,121 +234,164 @@ char sideOf(const std::string& label, std::string& rest) {
   return 0;
 }
 
-double meanX(const Trial& t, const std::vector<int>& idx, int frame, bool& ok) {
-  double s = 0;
+/// Mean position of the markers `idx` over the frames where each is seen.
+bool meanPos(const Trial& t, const std::vector<int>& idx, int frame, Eigen::Vector3d& out) {
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
   int n = 0;
   for (int i : idx) {
-    const double x = t.markers[static_cast<std::size_t>(i)].xyz(frame, 0);
-    if (std::isfinite(x)) {
-      s += x;
+    const auto row = t.markers[static_cast<std::size_t>(i)].xyz.row(frame);
+    if (std::isfinite(row(0)) && std::isfinite(row(1)) && std::isfinite(row(2))) {
+      s += row.transpose();
       ++n;
     }
   }
+  if (n) out = s / n;
+  return n > 0;
+}
+
+Eigen::Vector3d meanOverFrames(const Marker& m, bool& ok) {
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  long n = 0;
+  for (int f = 0; f < m.xyz.rows(); ++f) {
+    const auto row = m.xyz.row(f);
+    if (std::isfinite(row(0)) && std::isfinite(row(1)) && std::isfinite(row(2))) s += row.transpose(), ++n;
+  }
   ok = n > 0;
-  return n ? s / n : 0.0;
+  return n ? Eigen::Vector3d(s / static_cast<double>(n)) : s;
 }
 
 }  // namespace
 
+Eigen::Matrix3d AxisChange::rotation() const {
+  // Turn about +Y by θ: x' = x cos θ + z sin θ, z' = −x sin θ + z cos θ.
+  static const int c[4] = {1, 0, -1, 0}, s[4] = {0, 1, 0, -1};
+  const int k = ((quarterTurns % 4) + 4) % 4;
+  Eigen::Matrix3d r;
+  r << c[k], 0, s[k], 0, 1, 0, -s[k], 0, c[k];
+  return r;
+}
+
+std::string otherSideLabel(const std::string& label) {
+  std::string rest;
+  const char side = sideOf(label, rest);
+  if (!side) return {};
+  std::string o = label;
+  const std::size_t n = label.size();
+  auto flip = [](char ch) -> char {
+    switch (ch) {
+      case 'R': return 'L';
+      case 'L': return 'R';
+      case 'r': return 'l';
+      case 'l': return 'r';
+      default: return ch;
+    }
+  };
+  if ((label[1] == '.' || label[1] == '_' || (label[1] >= 'A' && label[1] <= 'Z')) &&
+      (label[0] == 'R' || label[0] == 'L' || label[0] == 'r' || label[0] == 'l'))
+    o[0] = flip(label[0]);
+  else
+    o[n - 1] = flip(label[n - 1]);
+  return o;
+}
+
 AxisChange decideAxisChange(const Trial& t) {
   AxisChange c;
   if (t.markers.empty() || t.frameCount < 1) return c;
-  std::vector<int> pelvis;
-  for (std::size_t i = 0; i < t.markers.size(); ++i)
+  std::vector<int> pelvis, all;
+  for (std::size_t i = 0; i < t.markers.size(); ++i) {
+    all.push_back(static_cast<int>(i));
     if (isPelvisLabel(t.markers[i].label)) pelvis.push_back(static_cast<int>(i));
-  std::vector<int> all(t.markers.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  }
   const std::vector<int>& use = pelvis.empty() ? all : pelvis;
-
-  double first = 0, last = 0;
+  Eigen::Vector3d first, last;
   bool haveFirst = false, haveLast = false;
-  for (int f = 0; f < t.frameCount && !haveFirst; ++f) first = meanX(t, use, f, haveFirst);
-  for (int f = t.frameCount - 1; f >= 0 && !haveLast; --f) last = meanX(t, use, f, haveLast);
-  const double travel = last - first;
-  if (haveFirst && haveLast && std::abs(travel) >= 0.2) {
-    c.turnY = travel < 0;
+  for (int f = 0; f < t.frameCount && !haveFirst; ++f) haveFirst = meanPos(t, use, f, first);
+  for (int f = t.frameCount - 1; f >= 0 && !haveLast; --f) haveLast = meanPos(t, use, f, last);
+  Eigen::Vector3d heading = Eigen::Vector3d::Zero();
+  if (haveFirst && haveLast && Eigen::Vector2d(last.x() - first.x(), last.z() - first.z()).norm() >= 0.2) {
+    heading = last - first;
   } else {
-    // Static trial: facing direction from the mean ASIS − mean PSIS vector.
-    double ax = 0, px = 0;
-    long na = 0, np = 0;
+    // Static trial: facing direction = mean ASIS − mean PSIS.
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), p = Eigen::Vector3d::Zero();
+    int na = 0, np = 0;
     for (int i : pelvis) {
       const Marker& m = t.markers[static_cast<std::size_t>(i)];
       const std::string l = lower(m.label);
-      const bool a = isAsis(l), p = isPsis(l);
-      if (!a && !p) continue;
-      for (int f = 0; f < t.frameCount; ++f) {
-        const double x = m.xyz(f, 0);
-        if (!std::isfinite(x)) continue;
-        if (a) ax += x, ++na;
-        else px += x, ++np;
-      }
+      bool ok = false;
+      const Eigen::Vector3d v = meanOverFrames(m, ok);
+      if (!ok) continue;
+      if (isAsis(l)) a += v, ++na;
+      else if (isPsis(l)) p += v, ++np;
     }
-    if (na && np) c.turnY = (ax / na - px / np) < 0;
+    if (na && np) heading = a / na - p / np;
   }
-
-  // Handedness from R/L pairs, in the frame after the turn (a turn flips Z too).
-  int votesMirror = 0, votesKeep = 0;
+  heading.y() = 0;
+  if (heading.norm() > 0) {
+    // Pick the quarter turn that brings the heading closest to +X.
+    int best = 0;
+    double bestX = -1e300;
+    for (int k = 0; k < 4; ++k) {
+      AxisChange tryC;
+      tryC.quarterTurns = k;
+      const double x = (tryC.rotation() * heading).x();
+      if (x > bestX) bestX = x, best = k;
+    }
+    c.quarterTurns = best;
+  }
+  // Handedness from R/L pairs, after the turn.
+  const Eigen::Matrix3d R = c.rotation();
+  int votesSwap = 0, votesKeep = 0;
   for (std::size_t i = 0; i < t.markers.size(); ++i) {
     std::string restR;
     if (sideOf(t.markers[i].label, restR) != 'R') continue;
-    for (std::size_t j = 0; j < t.markers.size(); ++j) {
-      std::string restL;
-      if (sideOf(t.markers[j].label, restL) != 'L' || restL != restR) continue;
-      double s = 0;
-      long n = 0;
-      for (int f = 0; f < t.frameCount; ++f) {
-        const double d = t.markers[i].xyz(f, 2) - t.markers[j].xyz(f, 2);
-        if (std::isfinite(d)) s += d, ++n;
-      }
-      if (n == 0) continue;
-      const double dz = (c.turnY ? -1.0 : 1.0) * s / static_cast<double>(n);
-      if (dz < -0.005) ++votesMirror;
-      else if (dz > 0.005) ++votesKeep;
-    }
+    const Marker* left = t.marker(otherSideLabel(t.markers[i].label));
+    if (!left) continue;
+    bool okR = false, okL = false;
+    const Eigen::Vector3d r = meanOverFrames(t.markers[i], okR), l = meanOverFrames(*left, okL);
+    if (!okR || !okL) continue;
+    const double dz = (R * (r - l)).z();
+    if (dz < -0.01) ++votesSwap;
+    else if (dz > 0.01) ++votesKeep;
   }
-  c.mirrorZ = votesMirror > votesKeep;
+  c.swapLabels = votesSwap > votesKeep;
   return c;
 }
 
 void applyAxisChange(ForcePlate& p, const AxisChange& c) {
-  if (!c.turnY && !c.mirrorZ) return;
-  // Positions and forces: turn = diag(-1,1,-1), mirror = diag(1,1,-1); the free moment is a
-  // pseudo-vector: it picks up det = -1 under the mirror (M' = -S M).
-  const double sx = c.turnY ? -1.0 : 1.0;
-  const double sz = (c.turnY ? -1.0 : 1.0) * (c.mirrorZ ? -1.0 : 1.0);
-  const double det = c.mirrorZ ? -1.0 : 1.0;
-  p.force.col(0) *= sx;
-  p.force.col(2) *= sz;
-  p.cop.col(0) *= sx;
-  p.cop.col(2) *= sz;
-  p.freeMoment.col(0) *= det * sx;
-  p.freeMoment.col(1) *= det;
-  p.freeMoment.col(2) *= det * sz;
-  for (Vec3& v : p.corners) {
-    v.x() *= sx;
-    v.z() *= sz;
-  }
+  if (c.quarterTurns % 4 == 0) return;
+  const Eigen::Matrix3d R = c.rotation();
+  // A proper rotation: positions, forces and moments all transform as R v.
+  p.force = p.force * R.transpose();
+  p.cop = p.cop * R.transpose();
+  p.freeMoment = p.freeMoment * R.transpose();
+  for (Vec3& v : p.corners) v = R * v;
 }
 
 void applyAxisChange(Trial& t, const AxisChange& c) {
-  if (!c.turnY && !c.mirrorZ) return;
-  const double sx = c.turnY ? -1.0 : 1.0;
-  const double sz = (c.turnY ? -1.0 : 1.0) * (c.mirrorZ ? -1.0 : 1.0);
-  for (Marker& m : t.markers) {
-    m.xyz.col(0) *= sx;
-    m.xyz.col(2) *= sz;
+  if (c.identity()) return;
+  if (c.quarterTurns % 4 != 0) {
+    const Eigen::Matrix3d R = c.rotation();
+    for (Marker& m : t.markers) m.xyz = m.xyz * R.transpose();
+    for (ForcePlate& p : t.plates) applyAxisChange(p, c);
+    t.warnings.push_back(std::string(kTurnWarningPrefix) + std::to_string(90 * (c.quarterTurns % 4)) +
+                         " deg about Y so that the subject heads toward +X");
   }
-  for (ForcePlate& p : t.plates) applyAxisChange(p, c);
-  if (c.turnY) t.warnings.emplace_back(kTurnYWarning);
-  if (c.mirrorZ) t.warnings.emplace_back(kMirrorZWarning);
+  if (c.swapLabels) {
+    for (Marker& m : t.markers) {
+      const std::string o = otherSideLabel(m.label);
+      if (!o.empty()) m.label = o;
+    }
+    t.warnings.emplace_back(kSwapWarning);
+  }
 }
 
 AxisChange appliedAxisChange(const Trial& t) {
   AxisChange c;
-  for (const auto& w : t.warnings) {
-    if (w == kTurnYWarning) c.turnY = true;
-    if (w == kMirrorZWarning) c.mirrorZ = true;
-  }
+  for (const auto& w : t.warnings)
+    if (startsWith(w, kTurnWarningPrefix)) {
+      const int deg = std::atoi(w.c_str() + std::string_view(kTurnWarningPrefix).size());
+      c.quarterTurns = (deg / 90) % 4;
+    }
   return c;
 }
 

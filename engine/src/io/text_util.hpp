@@ -78,25 +78,34 @@ std::string stem(const std::string& path);
 
 // ---- lab frame → ISB -------------------------------------------------------------------------
 
-/// Axis change from a file's lab frame to ISB, decided from the markers.
+/// Axis change from a file's lab frame to ISB, decided from the markers. Motion-capture systems
+/// report right-handed coordinates, so the change is a turn about the vertical (Y) by a multiple
+/// of 90° (exact: coordinates are only swapped and negated). When, after the turn, the markers
+/// labelled R lie on the subject's left (−Z), the R/L labels are swapped, not the geometry.
 struct AxisChange {
-  bool turnY = false;    ///< rotate 180° about Y (x → −x, z → −z): walk toward −X
-  bool mirrorZ = false;  ///< z → −z (right-side markers at −Z: left-handed lab frame)
+  int quarterTurns = 0;     ///< 0..3: turn about +Y by quarterTurns × 90° (right-hand rule)
+  bool swapLabels = false;  ///< R/L label prefixes/suffixes exchanged
+  bool identity() const { return quarterTurns == 0 && !swapLabels; }
+  /// The rotation matrix (ISB vector = R × file vector).
+  Eigen::Matrix3d rotation() const;
 };
-/// Warning texts stored in Trial::warnings; readers that add plates later find the change there.
-inline constexpr const char* kTurnYWarning =
-    "axes: turned 180 deg about Y (the pelvis travels toward -X in the file)";
-inline constexpr const char* kMirrorZWarning =
-    "axes: Z mirrored (right-side markers lie at -Z in the file: left-handed lab frame)";
+/// Warning texts stored in Trial::warnings; readers that add plates later find the turn there.
+inline constexpr const char* kTurnWarningPrefix = "axes: turned ";
+inline constexpr const char* kSwapWarning =
+    "axes: R/L labels swapped (markers labelled R lie on the subject's left, -Z, in a "
+    "right-handed lab frame)";
 
-/// Decides the change from pelvis travel (or, for a static trial, the ASIS−PSIS facing) and
-/// from paired R/L marker labels.
+/// Decides the change from the heading (pelvis travel; for a static trial the ASIS − PSIS
+/// direction) and from paired R/L marker labels.
 AxisChange decideAxisChange(const Trial& t);
 /// Applies the change to every marker and plate and records the warnings.
 void applyAxisChange(Trial& t, const AxisChange& c);
-/// The change already applied to a trial (read back from its warnings).
+/// The turn already applied to a trial (read back from its warnings; swapLabels false).
 AxisChange appliedAxisChange(const Trial& t);
-/// Applies a change to one plate (force, COP, free moment as a pseudo-vector, corners).
+/// Applies the turn to one plate (force, COP, free moment, corners).
 void applyAxisChange(ForcePlate& p, const AxisChange& c);
+/// The label of the other side ("R.Knee" → "L.Knee", "RASI" → "LASI", "calcn_r" → "calcn_l"),
+/// or "" when the label has no side.
+std::string otherSideLabel(const std::string& label);
 
 }  // namespace exo::io

@@ -156,6 +156,11 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     t.frameCount = n;
     t.markers.resize(mc.labels.size());
     for (std::size_t m = 0; m < mc.labels.size(); ++m) {
+      bool any = false;
+      for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + 1 + 3 * m]);
+      if (!any) fail(mkrPath, lineOf[0], header[1 + 3 * m], "the marker has no sample (NaN column)");
+    }
+    for (std::size_t m = 0; m < mc.labels.size(); ++m) {
       Marker& mk = t.markers[m];
       mk.label = mc.labels[m];
       mk.xyz.resize(n, 3);
@@ -292,6 +297,11 @@ CurveTable readWbdsCurves(const std::string& path) {
   if (cells[0] < -1e-9 || cells[(n - 1) * nc] > 100.0 + 1e-9)
     fail(path, lineOf[cells[0] < 0 ? 0 : n - 1], header[0],
          "abscissa outside 0..100 % of the stride");
+  for (std::size_t c = 1; c < nc; ++c) {
+    bool any = false;
+    for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + c]);
+    if (!any) fail(path, lineOf[0], header[c], "the column has no value (NaN column)");
+  }
   CurveTable ct;
   ct.source = path;
   ct.abscissaName = "percent";

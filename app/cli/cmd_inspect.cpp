@@ -1,0 +1,239 @@
+// `exosuit inspect FILE...`: what a gait file holds — format, labels, rates, frames, duration,
+// plates with their loaded intervals (Fy > 20 N), events stated by the file.
+#include "commands.hpp"
+
+#include "exo/error.hpp"
+#include "exo/io.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace exo::cli {
+namespace {
+
+constexpr double kLoadedN = 20.0;  ///< METHOD.md section 2: loaded while Fy > 20 N
+
+std::string fmt(double v, int digits = 3) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+struct Interval {
+  int first, last;  // 0-based rows, inclusive
+  double peak;
+};
+
+std::vector<Interval> loadedIntervals(const ForcePlate& p) {
+  std::vector<Interval> out;
+  for (int r = 0; r < p.force.rows(); ++r) {
+    const double fy = p.force(r, 1);
+    if (!(fy > kLoadedN)) continue;
+    if (out.empty() || out.back().last != r - 1) out.push_back({r, r, fy});
+    else out.back().last = r, out.back().peak = std::max(out.back().peak, fy);
+  }
+  return out;
+}
+
+void printLabels(std::ostream& os, const std::vector<std::string>& labels, const char* what) {
+  os << what << " (" << labels.size() << "):";
+  std::size_t col = 4 + std::string(what).size();
+  for (const auto& l : labels) {
+    if (col + l.size() + 1 > 96) os << "\n   ", col = 3;
+    os << ' ' << l;
+    col += l.size() + 1;
+  }
+  os << "\n";
+}
+
+void printPlates(std::ostream& os, const std::vector<ForcePlate>& plates) {
+  os << "plates: " << plates.size() << "\n";
+  for (const auto& p : plates) {
+    const double dur = p.rate > 0 ? p.force.rows() / p.rate : 0;
+    os << "  " << p.name << ": " << fmt(p.rate, 1) << " Hz, " << p.force.rows() << " rows, "
+       << fmt(dur) << " s from t = " << fmt(p.startTime) << " s";
+    if (!p.corners.empty()) {
+      double cx = 0, cz = 0;
+      for (const auto& c : p.corners) cx += c.x(), cz += c.z();
+      os << ", centre (" << fmt(cx / p.corners.size()) << ", " << fmt(cz / p.corners.size()) << ") m";
+    }
+    if (p.type) os << ", type " << p.type;
+    os << "\n";
+    const auto iv = loadedIntervals(p);
+    if (iv.empty()) {
+      os << "    loaded (Fy > 20 N): never\n";
+      continue;
+    }
+    os << "    loaded (Fy > 20 N):";
+    for (std::size_t i = 0; i < iv.size(); ++i) {
+      const auto& v = iv[i];
+      os << (i ? ";" : "") << " rows " << v.first + 1 << "-" << v.last + 1 << " ("
+         << fmt(p.startTime + v.first / p.rate) << "-" << fmt(p.startTime + v.last / p.rate)
+         << " s, max " << fmt(v.peak, 0) << " N)";
+    }
+    os << "\n";
+  }
+}
+
+/// Contacts and events. Today: the events the file states. The signal stage adds foot
+/// assignment and detected events here (exo::detectContacts) without changing the rest.
+void printContactsAndEvents(std::ostream& os, const Trial& t) {
+  os << "events (from the file): ";
+  if (t.events.empty()) {
+    os << "none\n";
+    return;
+  }
+  os << t.events.size() << "\n";
+  for (const auto& e : t.events)
+    os << "  " << fmt(e.time) << " s  " << sideName(e.side) << ' '
+       << (e.kind == GaitEvent::Kind::InitialContact ? "initial contact" : "toe off") << "  ("
+       << e.source << ")\n";
+}
+
+void printTrial(std::ostream& os, const Trial& t) {
+  os << "format: " << t.format << "\n";
+  os << "name: " << t.name << "\n";
+  os << "files:";
+  for (const auto& f : t.files) os << ' ' << f;
+  os << "\n";
+  const double dur = t.markerRate > 0 ? (t.frameCount - 1) / t.markerRate : 0;
+  os << "markers: " << t.markers.size() << " at " << fmt(t.markerRate, 2) << " Hz, "
+     << t.frameCount << " frames, " << fmt(dur) << " s (t = " << fmt(t.startTime) << " .. "
+     << fmt(t.startTime + dur) << " s)\n";
+  std::vector<std::string> labels;
+  for (const auto& m : t.markers) labels.push_back(m.label);
+  printLabels(os, labels, "labels");
+  std::ostringstream gaps;
+  for (const auto& m : t.markers) {
+    int missing = 0;
+    for (int r = 0; r < m.xyz.rows(); ++r) missing += std::isnan(m.xyz(r, 0)) ? 1 : 0;
+    if (missing) gaps << ' ' << m.label << " (" << missing << ")";
+  }
+  os << "missing samples (frames):" << (gaps.str().empty() ? " none" : gaps.str()) << "\n";
+  printPlates(os, t.plates);
+  printContactsAndEvents(os, t);
+  if (t.subject)
+    os << "subject: " << t.subject->id << ", height " << fmt(t.subject->height) << " m, mass "
+       << fmt(t.subject->mass, 2) << " kg\n";
+  for (const auto& c : t.curves)
+    os << "curves: " << c.source << " (" << c.columns.size() << " columns, " << c.abscissa.size()
+       << " rows)\n";
+  for (const auto& w : t.warnings) os << "note: " << w << "\n";
+}
+
+void printCurves(std::ostream& os, const CurveTable& c, const std::string& kind) {
+  os << "format: " << kind << "\n";
+  const Eigen::Index n = c.abscissa.size();
+  os << "rows: " << n << ", " << c.abscissaName << " " << fmt(c.abscissa(0), 4) << " .. "
+     << fmt(c.abscissa(n - 1), 4);
+  if (c.abscissaName == "time" && n > 1)
+    os << " s, " << fmt((n - 1) / (c.abscissa(n - 1) - c.abscissa(0)), 2) << " Hz";
+  os << (c.inDegrees ? ", angles in degrees" : "") << "\n";
+  printLabels(os, c.columns, "columns");
+  std::ostringstream nan;
+  for (std::size_t k = 0; k < c.columns.size(); ++k) {
+    const auto cnt = c.values.col(static_cast<Eigen::Index>(k)).array().isNaN().count();
+    if (cnt) nan << ' ' << c.columns[k] << " (" << cnt << ")";
+  }
+  os << "NaN fields:" << (nan.str().empty() ? " none" : nan.str()) << "\n";
+}
+
+int inspectOne(const std::vector<std::string>& files) {
+  std::ostream& os = std::cout;
+  const std::string kind = files.size() == 1 ? detectFormat(files[0]) : std::string("trial");
+  os << "== " << files[0];
+  for (std::size_t i = 1; i < files.size(); ++i) os << " + " << files[i];
+  os << "\n";
+  if (kind == "WBDS-curves") {
+    printCurves(os, readWbdsCurves(files[0]), "WBDS mean curves (per cent of stride)");
+  } else if (kind == "subjects-csv") {
+    const auto subs = readSubjectsCsv(files[0]);
+    os << "format: subjects table\nsubjects: " << subs.size() << "\n";
+    for (const auto& s : subs)
+      os << "  " << s.id << ": " << (s.sex == Sex::Male ? "M" : s.sex == Sex::Female ? "F" : "?")
+         << ", age " << fmt(s.age, 0) << ", height " << fmt(s.height) << " m, mass " << fmt(s.mass, 2)
+         << " kg\n";
+  } else if (kind == "external-loads-xml") {
+    const auto loads = readExternalLoadsXml(files[0]);
+    os << "format: OpenSim ExternalLoads\nloads: " << loads.size() << "\n";
+    for (const auto& l : loads)
+      os << "  " << l.name << ": body " << l.appliedToBody << ", force " << l.forceIdentifier
+         << "xyz, point " << l.pointIdentifier << "xyz, torque "
+         << (l.torqueIdentifier.empty() ? "-" : l.torqueIdentifier + "xyz") << "\n";
+  } else if (kind == "mot") {
+    const CurveTable c = readMotSto(files[0]);
+    printCurves(os, c, "OpenSim .mot/.sto");
+    // A GRF table: show its reactions as plates (loads from the .xml beside it or the columns).
+    std::vector<ExternalLoad> loads;
+    for (const auto& name : c.columns)
+      if (name.size() > 2 && name.compare(name.size() - 2, 2, "vx") == 0) {
+        const std::string id = name.substr(0, name.size() - 1), base = id.substr(0, id.size() - 1);
+        if (c.column(base + "px") < 0) continue;
+        std::string torque = base;
+        const auto pos = torque.find("force");
+        if (pos != std::string::npos) torque.replace(pos, 5, "torque");
+        loads.push_back({base, base, id, base + "p", c.column(torque + "x") >= 0 ? torque : ""});
+      }
+    if (!loads.empty()) {
+      Trial t;
+      addGroundReactionsFromMot(c, loads, t);
+      printPlates(os, t.plates);
+    }
+  } else if (kind == "forces") {
+    Trial t;
+    readBmclabForces(files[0], t);
+    os << "format: BMClab .forces\n";
+    printPlates(os, t.plates);
+    for (const auto& w : t.warnings) os << "note: " << w << "\n";
+  } else {
+    printTrial(os, loadTrial(files));
+  }
+  return 0;
+}
+
+int run(const Args& args) {
+  std::vector<std::string> files;
+  bool together = false;
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: exosuit inspect [--together] FILE...\n\n"
+                   "Prints what each file holds: format, labels, marker rate, frames, duration,\n"
+                   "plates with their loaded intervals (Fy > 20 N) and the events the file states.\n"
+                   "Companion files (WBDS grf beside its mkr, .forces/.mot beside a .trc) are found\n"
+                   "automatically. --together: all FILEs form one trial (e.g. a .trc, a GRF .mot and\n"
+                   "its ExternalLoads .xml).\n";
+      return 0;
+    }
+    if (a == "--together") together = true;
+    else if (!a.empty() && a[0] == '-') {
+      std::cerr << "exosuit inspect: unknown option '" << a << "'\n";
+      return 2;
+    } else files.push_back(a);
+  }
+  if (files.empty()) {
+    std::cerr << "usage: exosuit inspect [--together] FILE...\n";
+    return 2;
+  }
+  if (together) return inspectOne(files);
+  int rc = 0;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (i) std::cout << "\n";
+    try {
+      inspectOne({files[i]});
+    } catch (const InputError& e) {
+      std::cerr << "exosuit inspect: " << e.what() << "\n";
+      rc = 1;
+    }
+  }
+  return rc;
+}
+
+const bool registered = registerCommand(
+    {"inspect", "describe gait files: format, markers, rates, plates and loaded intervals", &run, 10});
+
+}  // namespace
+}  // namespace exo::cli
