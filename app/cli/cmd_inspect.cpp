@@ -142,6 +142,14 @@ void printCurves(std::ostream& os, const CurveTable& c, const std::string& kind)
   os << "NaN fields:" << (nan.str().empty() ? " none" : nan.str()) << "\n";
 }
 
+std::string detectFormatOrEmpty(const std::string& path) {
+  try {
+    return detectFormat(path);
+  } catch (const InputError&) {
+    return {};
+  }
+}
+
 int inspectOne(const std::vector<std::string>& files) {
   std::ostream& os = std::cout;
   const std::string kind = files.size() == 1 ? detectFormat(files[0]) : std::string("trial");
@@ -169,15 +177,13 @@ int inspectOne(const std::vector<std::string>& files) {
     printCurves(os, c, "OpenSim .mot/.sto");
     // A GRF table: show its reactions as plates (loads from the .xml beside it or the columns).
     std::vector<ExternalLoad> loads;
-    for (const auto& name : c.columns)
-      if (name.size() > 2 && name.compare(name.size() - 2, 2, "vx") == 0) {
-        const std::string id = name.substr(0, name.size() - 1), base = id.substr(0, id.size() - 1);
-        if (c.column(base + "px") < 0) continue;
-        std::string torque = base;
-        const auto pos = torque.find("force");
-        if (pos != std::string::npos) torque.replace(pos, 5, "torque");
-        loads.push_back({base, base, id, base + "p", c.column(torque + "x") >= 0 ? torque : ""});
-      }
+    const std::string dot = files[0].substr(0, files[0].find_last_of('.'));
+    if (detectFormatOrEmpty(dot + ".xml") == "external-loads-xml") {
+      loads = readExternalLoadsXml(dot + ".xml");
+      os << "external loads: " << dot << ".xml\n";
+    } else {
+      loads = externalLoadsFromColumns(c);
+    }
     if (!loads.empty()) {
       Trial t;
       addGroundReactionsFromMot(c, loads, t);

@@ -59,6 +59,12 @@ struct ExternalLoad {
 /// OpenSim ExternalLoads file: every ExternalForce element with its body and column prefixes.
 std::vector<ExternalLoad> readExternalLoadsXml(const std::string& path);
 
+/// External loads inferred from the column names of a GRF .mot when no .xml is at hand:
+/// every `<id>vx/vy/vz` with `<base>px/py/pz` (base = id without its trailing "v"), torque
+/// columns `<base with force→torque>x/y/z` when present; body "calcn_r"/"calcn_l" for prefixes
+/// ending in _r/_l, else the prefix.
+std::vector<ExternalLoad> externalLoadsFromColumns(const CurveTable& mot);
+
 /// Ground reactions of an OpenSim GRF .mot, one ForcePlate per external load (named after the
 /// body, e.g. "calcn_r"), at the .mot's own rate (resampled later by the signal stage).
 /// Force columns <forceIdentifier>x/y/z (N), point <pointIdentifier>x/y/z (m),

@@ -82,36 +82,6 @@ std::string detectFormat(const std::string& path) {
   return "";
 }
 
-namespace {
-
-/// External loads of a GRF .mot inferred from its column names (<id>vx, <id>px, optional
-/// torque <t>x where the prefix differs by "force_"→"torque_" and drops the trailing "v").
-std::vector<ExternalLoad> inferLoads(const CurveTable& mot) {
-  std::vector<ExternalLoad> out;
-  for (const std::string& c : mot.columns) {
-    if (!io::endsWith(c, "vx")) continue;
-    const std::string id = c.substr(0, c.size() - 1);  // "..._v"
-    const std::string base = id.substr(0, id.size() - 1);  // "..._"
-    if (mot.column(id + "y") < 0 || mot.column(id + "z") < 0) continue;
-    if (mot.column(base + "px") < 0) continue;
-    ExternalLoad l;
-    l.forceIdentifier = id;
-    l.pointIdentifier = base + "p";
-    std::string torque = base;
-    const auto pos = torque.find("force");
-    if (pos != std::string::npos) torque.replace(pos, 5, "torque");
-    if (mot.column(torque + "x") >= 0) l.torqueIdentifier = torque;
-    std::string side = base;
-    while (!side.empty() && side.back() == '_') side.pop_back();
-    l.name = side;
-    if (io::endsWith(side, "_r") || io::endsWith(side, "_l")) l.appliedToBody = std::string("calcn") + side.substr(side.size() - 2);
-    else l.appliedToBody = side;
-    out.push_back(l);
-  }
-  return out;
-}
-
-}  // namespace
 
 Trial loadTrial(const std::vector<std::string>& files) {
   if (files.empty()) throw InputError({"", -1, -1, -1, ""}, "no input file given");
@@ -194,7 +164,7 @@ Trial loadTrial(const std::vector<std::string>& files) {
         loads = readExternalLoadsXml(x);
         t.files.push_back(x);
       } else {
-        loads = inferLoads(table);
+        loads = externalLoadsFromColumns(table);
         if (loads.empty())
           throw InputError({mo, -1, -1, -1, ""},
                            "no ground-reaction columns (<id>vx/vy/vz, <id>px/py/pz) and no ExternalLoads .xml");

@@ -191,6 +191,33 @@ std::vector<ExternalLoad> readExternalLoadsXml(const std::string& path) {
   return out;
 }
 
+std::vector<ExternalLoad> externalLoadsFromColumns(const CurveTable& mot) {
+  std::vector<ExternalLoad> out;
+  for (const std::string& c : mot.columns) {
+    if (!io::endsWith(c, "vx")) continue;
+    const std::string id = c.substr(0, c.size() - 1);      // "..._v"
+    const std::string base = id.substr(0, id.size() - 1);  // "..._"
+    if (mot.column(id + "y") < 0 || mot.column(id + "z") < 0) continue;
+    if (mot.column(base + "px") < 0 || mot.column(base + "py") < 0 || mot.column(base + "pz") < 0) continue;
+    ExternalLoad l;
+    l.forceIdentifier = id;
+    l.pointIdentifier = base + "p";
+    std::string torque = base;
+    const auto pos = torque.find("force");
+    if (pos != std::string::npos) torque.replace(pos, 5, "torque");
+    if (mot.column(torque + "x") >= 0 && mot.column(torque + "y") >= 0 && mot.column(torque + "z") >= 0)
+      l.torqueIdentifier = torque;
+    std::string side = base;
+    while (!side.empty() && side.back() == '_') side.pop_back();
+    l.name = side;
+    l.appliedToBody = (io::endsWith(side, "_r") || io::endsWith(side, "_l"))
+                          ? std::string("calcn") + side.substr(side.size() - 2)
+                          : side;
+    out.push_back(l);
+  }
+  return out;
+}
+
 void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<ExternalLoad>& loads,
                                Trial& into) {
   using io::fail;
