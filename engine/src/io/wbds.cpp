@@ -205,15 +205,15 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
       const double v = cells[r * nc];
       if (v != std::floor(v)) frames = false;
     }
-    for (int r = 1; r < n; ++r)
-      if (!(cells[r * nc] > cells[(r - 1) * nc]))
-        fail(grfPath, lineOf[r], header[0], frames ? "frame number does not increase" : "time does not increase");
-    if (frames)
-      for (int r = 1; r < n; ++r)
-        if (cells[r * nc] != cells[(r - 1) * nc] + 1)
-          fail(grfPath, lineOf[r], header[0],
-               "frame " + std::to_string(static_cast<long long>(cells[r * nc])) + " follows frame " +
-                   std::to_string(static_cast<long long>(cells[(r - 1) * nc])) + " (frames missing)");
+    for (int r = 1; r < n; ++r) {
+      if (frames && cells[r * nc] != cells[(r - 1) * nc] + 1)
+        fail(grfPath, lineOf[r], header[0],
+             "frame " + std::to_string(static_cast<long long>(cells[r * nc])) + " follows frame " +
+                 std::to_string(static_cast<long long>(cells[(r - 1) * nc])) +
+                 " (frames missing or out of order)");
+      if (!frames && !(cells[r * nc] > cells[(r - 1) * nc]))
+        fail(grfPath, lineOf[r], header[0], "time does not increase");
+    }
     double rate = 0, start = 0;
     const double ratio = static_cast<double>(n) / t.frameCount;
     const double k = std::round(ratio);
@@ -224,6 +224,9 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     } else {
       // Same duration as the markers.
       rate = io::snapRate(n / (t.frameCount / t.markerRate));
+      t.warnings.push_back(grfPath + ": " + std::to_string(n) + " plate rows are not a whole multiple of " +
+                           std::to_string(t.frameCount) + " marker rows; plate rate " +
+                           std::to_string(rate) + " Hz from equal durations");
     }
     start = frames ? t.startTime + (cells[0] - 1) / rate : cells[0];
     // Rates and spans must agree with the markers within a few frames.
