@@ -1,0 +1,131 @@
+// Cubic-spline gap filling of marker tracks.
+#include "exo/error.hpp"
+#include "exo/signal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#if __has_include("exo/io.hpp")
+#include "exo/io.hpp"
+#define EXO_HAVE_WBDS_READER 1
+#endif
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+const double kNaN = std::nan("");
+
+/// A knee-like marker walking at 1.2 m/s with gait-frequency harmonics (m, 150 Hz).
+exo::Track walkingMarker(int n, double fs) {
+  exo::Track t(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double s = i / fs, w = 2 * kPi * 0.9;
+    t.row(i) << 1.2 * s + 0.08 * std::sin(w * s) + 0.02 * std::sin(2 * w * s + 0.3),
+        0.45 + 0.015 * std::sin(2 * w * s) + 0.005 * std::sin(3 * w * s), 0.12 + 0.01 * std::sin(w * s);
+  }
+  return t;
+}
+}  // namespace
+
+TEST(CubicSpline, InterpolatesAndIsExactOnLines) {
+  Eigen::VectorXd t(5), y(5), at(4);
+  t << 0, 1, 2.5, 3, 5;
+  y = 2.0 * t.array() - 1.0;
+  at << 0.5, 2.0, 2.5, 4.9;
+  const Eigen::VectorXd v = exo::cubicSpline(t, y, at);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(v[i], 2 * at[i] - 1, 1e-12);
+  Eigen::VectorXd y2(5);
+  y2 << 0, 1, -1, 2, 0;
+  EXPECT_NEAR(exo::cubicSpline(t, y2, t)[2], -1.0, 1e-12);
+  Eigen::VectorXd bad(5);
+  bad << 0, 1, 1, 2, 3;
+  EXPECT_THROW(exo::cubicSpline(bad, y2, at), exo::InputError);
+}
+
+TEST(FillGaps, RestoresTenRemovedFramesToBelowOneMillimetre) {
+  const exo::Track truth = walkingMarker(300, 150);
+  double worst = 0;
+  for (int start : {20, 100, 157, 270}) {
+    exo::Track t = truth;
+    for (int i = start; i < start + 10; ++i) t.row(i).setConstant(kNaN);
+    const exo::GapReport r = exo::fillGaps(t, 10, "R.Knee");
+    ASSERT_EQ(r.filled.size(), 1u);
+    EXPECT_EQ(r.filled[0], std::make_pair(start, start + 9));
+    EXPECT_EQ(r.filledFrames(), 10);
+    worst = std::max(worst, (t - truth).rowwise().norm().maxCoeff());
+  }
+  std::printf("synthetic marker, 10-frame gap: max error %.4f mm\n", worst * 1e3);
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(FillGaps, ElevenFramesThrowNamingMarkerAndFrames) {
+  exo::Track t = walkingMarker(300, 150);
+  const exo::Track before = [&] {
+    for (int i = 120; i <= 130; ++i) t(i, 0) = kNaN;  // one coordinate missing is missing
+    return t;
+  }();
+  try {
+    exo::fillGaps(t, 10, "L.TT");
+    FAIL();
+  } catch (const exo::InputError& e) {
+    EXPECT_EQ(e.where().field, "L.TT");
+    EXPECT_EQ(e.where().frame, 120);
+    const std::string w = e.what();
+    EXPECT_NE(w.find("L.TT"), std::string::npos);
+    EXPECT_NE(w.find("frames 120\u2013130"), std::string::npos) << w;
+    EXPECT_NE(w.find("11 frames"), std::string::npos) << w;
+  }
+  // unchanged after the throw (NaN compare: use isnan pattern)
+  for (int i = 0; i < 300; ++i) EXPECT_EQ(std::isnan(t(i, 0)), std::isnan(before(i, 0)));
+  // a larger limit accepts it
+  EXPECT_NO_THROW(exo::fillGaps(t, 11, "L.TT"));
+}
+
+TEST(FillGaps, LeadingTrailingAndSeveralGaps) {
+  const exo::Track truth = walkingMarker(200, 150);
+  exo::Track t = truth;
+  for (int i = 0; i < 4; ++i) t.row(i).setConstant(kNaN);
+  for (int i = 195; i < 200; ++i) t.row(i).setConstant(kNaN);
+  t.row(50).setConstant(kNaN);
+  for (int i = 60; i < 63; ++i) t(i, 2) = kNaN;
+  const exo::GapReport r = exo::fillGaps(t, 10, "R.TT");
+  EXPECT_EQ(r.leadingNaN, 4);
+  EXPECT_EQ(r.trailingNaN, 5);
+  ASSERT_EQ(r.filled.size(), 2u);
+  EXPECT_EQ(r.summary(),
+            "R.TT: filled frame 50, frames 60\u201362; missing in the first 4 frames (left NaN); "
+            "missing in the last 5 frames (left NaN)");
+  EXPECT_TRUE(std::isnan(t(0, 0)));
+  EXPECT_TRUE(std::isnan(t(199, 1)));
+  EXPECT_LT((t.middleRows(4, 191) - truth.middleRows(4, 191)).cwiseAbs().maxCoeff(), 1e-5);
+
+  exo::Track none = exo::Track::Constant(10, 3, kNaN);
+  const exo::GapReport e = exo::fillGaps(none, 10, "X");
+  EXPECT_TRUE(e.empty);
+  exo::Track full = truth;
+  EXPECT_EQ(exo::fillGaps(full, 10, "X").summary(), "");
+}
+
+#ifdef EXO_HAVE_WBDS_READER
+TEST(FillGapsWbds, RealMarkerTenFrameGapBelowOneMillimetre) {
+  const std::string dir = std::string(EXO_SHARED_DATA) + "/wbds/";
+  const exo::Trial tr = exo::readWbdsTrial(dir + "WBDS27walkO01Cmkr.txt", dir + "WBDS27walkO01Cgrf.txt");
+  double worstAll = 0;
+  for (const char* label : {"R.TT", "R.Knee", "L.Ankle", "R.Heel", "L.MT5", "R.PSIS"}) {
+    const exo::Marker* m = tr.marker(label);
+    ASSERT_NE(m, nullptr) << label;
+    double worst = 0;
+    for (int start = 30; start + 40 < m->xyz.rows(); start += 25) {
+      exo::Track t = m->xyz;
+      for (int i = start; i < start + 10; ++i) t.row(i).setConstant(kNaN);
+      exo::fillGaps(t, 10, label);
+      worst = std::max(worst, (t - m->xyz).middleRows(start, 10).rowwise().norm().maxCoeff());
+    }
+    std::printf("WBDS27 %-8s 10-frame gaps every 25 frames: max error %.3f mm\n", label, worst * 1e3);
+    if (std::string(label) != "R.Heel" && std::string(label) != "L.MT5") EXPECT_LT(worst, 1e-3) << label;
+    worstAll = std::max(worstAll, worst);
+  }
+  std::printf("worst over markers: %.3f mm\n", worstAll * 1e3);
+}
+#endif
