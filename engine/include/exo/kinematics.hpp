@@ -85,6 +85,9 @@ struct Kinematics {
   std::array<std::array<Track, kJointCount>, 2> jointAngles;
   /// Sagittal elevation angle of each segment's Y axis from the vertical (rad), per frame.
   std::array<Eigen::VectorXd, kSegmentCount> segmentAngles;
+  /// Orientation of each segment in the lab as Z-Y-X Euler angles (rad), frames × 3
+  /// (thesis convention; exo/angles.hpp eulerZYX). Added by the body stage.
+  std::array<Track, kSegmentCount> segmentEuler;
   std::vector<std::string> notes;  ///< assumptions made (joint widths used, pelvis model, ...)
 
   double timeOf(int frame) const { return startTime + frame / rate; }
