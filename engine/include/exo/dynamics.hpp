@@ -115,6 +115,36 @@ std::array<PlanarLoad, 3> solvePlanarPaperI(const std::array<PlanarSegment, 3>& 
                                             const Eigen::Vector2d& grf, const Eigen::Vector2d& cop,
                                             double tz = 0.0);
 
+/// The average subject of Paper I, Table 1, and its planar leg model.
+/// Masses are Dempster fractions of body mass (thigh 0.100, shank 0.0465, foot 0.0145, thorax
+/// 0.216), lengths are fractions of height (thigh 0.245 H, shank 0.246 H, foot 0.152 H; METHOD.md
+/// section 5), COM at 0.433 of thigh and shank from the proximal joint and at mid-foot (Dempster),
+/// and Iz are the values printed in Table 1 (kg·m², scaled by m L² when height or mass differ
+/// from 1.75 m / 75 kg).
+struct PaperISubject {
+  double height = 1.75;  ///< m
+  double mass = 75;      ///< kg
+  std::array<double, 3> segmentMass{};    ///< kg, [foot, shank, thigh]
+  std::array<double, 3> segmentLength{};  ///< m
+  std::array<double, 3> comFraction{};    ///< COM distance from the proximal joint / length
+  std::array<double, 3> Iz{};             ///< kg·m² about the COM
+  double thoraxMass = 0;                  ///< kg
+};
+PaperISubject paperIAverageSubject(double height = 1.75, double mass = 75);
+
+/// Paper I eq 16: segment angles (rad, from +X counter-clockwise seen from the right, of the
+/// axis pointing from the distal to the proximal end; for the foot from toe to heel) from ankle
+/// dorsiflexion A, knee flexion B and hip flexion C (rad):
+/// α_foot = A − B + C + π, β_shank = −B + C + π/2, γ_thigh = C + π/2.
+std::array<double, 3> paperISegmentAngles(double ankleDorsiflexion, double kneeFlexion,
+                                          double hipFlexion);
+
+/// Modelled centre of pressure during stance (Paper I eqs 10–11, after its Fig. 2): position
+/// along the heel → toe line as a fraction of foot length, piecewise linear over three
+/// sub-phases of stance (heel rocker 0–15 %, ankle rocker 15–60 %, forefoot rocker 60–100 %):
+/// 0.08 → 0.30 → 0.65 → 0.95. `stanceFraction` in [0, 1] (clamped).
+double modelledCopFraction(double stanceFraction);
+
 // ---------------------------------------------------------------------------------------------
 // Leg dynamics over a whole trial
 // ---------------------------------------------------------------------------------------------
