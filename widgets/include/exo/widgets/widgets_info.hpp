@@ -1,4 +1,0 @@
-#pragma once
-namespace exo::widgets {
-const char* libraryName();
-}  // namespace exo::widgets

@@ -1,0 +1,324 @@
+#include "exo/widgets/cycle_chart.hpp"
+
+#include "exo/gait.hpp"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QContextMenuEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QMenu>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <QTextStream>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace exo::widgets {
+
+CycleChart::CycleChart(QWidget* parent) : QChartView(parent) {
+  auto* c = new QChart();
+  c->setMargins(QMargins(4, 4, 4, 4));
+  c->setBackgroundRoundness(0);
+  c->legend()->setAlignment(Qt::AlignTop);
+  QFont lf = c->legend()->font();
+  lf.setPointSizeF(7.5);
+  c->legend()->setFont(lf);
+  QFont tf = c->titleFont();
+  tf.setPointSizeF(9);
+  tf.setBold(true);
+  c->setTitleFont(tf);
+  ax_ = new QValueAxis(c);
+  ax_->setRange(0, 100);
+  ax_->setTickCount(6);
+  ax_->setLabelFormat("%d");
+  ax_->setTitleText("% gait cycle");
+  ay_ = new QValueAxis(c);
+  QFont af = ax_->labelsFont();
+  af.setPointSizeF(7.5);
+  for (QValueAxis* a : {ax_, ay_}) {
+    a->setLabelsFont(af);
+    a->setTitleFont(af);
+    a->setGridLineColor(QColor(225, 228, 232));
+  }
+  c->addAxis(ax_, Qt::AlignBottom);
+  c->addAxis(ay_, Qt::AlignLeft);
+  setChart(c);
+  setRenderHint(QPainter::Antialiasing);
+  setMinimumSize(220, 160);
+  setCursor(0);
+}
+
+void CycleChart::setSpec(const ChartSpec& spec) {
+  spec_ = spec;
+  QChart* c = chart();
+  c->removeAllSeries();
+  drawn_.clear();
+  cursorSeries_ = nullptr;
+  c->setTitle(spec.title);
+  ay_->setTitleText(spec.yLabel);
+  double lo = 1e300, hi = -1e300;
+  auto extend = [&](double v) {
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  };
+  auto line = [&](const std::vector<double>& v, const std::vector<double>* sd, double sign) {
+    auto* s = new QLineSeries();
+    QList<QPointF> pts;
+    pts.reserve(static_cast<int>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double y = sd ? v[i] + sign * (i < sd->size() ? (*sd)[i] : 0.0) : v[i];
+      const double x = 100.0 * static_cast<double>(i) / static_cast<double>(kCycleSamples - 1);
+      pts.append(QPointF(x, y));
+      extend(y);
+    }
+    s->replace(pts);
+    return s;
+  };
+  for (const ChartCurve& cv : spec.curves) {
+    Drawn d;
+    if (!cv.mean.empty() && cv.sd.size() == cv.mean.size()) {
+      d.upper = line(cv.mean, &cv.sd, +1);
+      d.lower = line(cv.mean, &cv.sd, -1);
+      d.band = new QAreaSeries(d.upper, d.lower);
+      QColor fill = cv.color;
+      fill.setAlpha(cv.dashed ? 30 : 45);
+      d.band->setBrush(fill);
+      d.band->setPen(Qt::NoPen);
+      d.band->setName(cv.name + " mean ± SD");
+      c->addSeries(d.band);
+      d.band->attachAxis(ax_);
+      d.band->attachAxis(ay_);
+      c->legend()->markers(d.band).value(0)->setVisible(false);
+    }
+    if (!cv.mean.empty()) {
+      d.mean = line(cv.mean, nullptr, 0);
+      QPen pen(cv.color.lighter(115), 1.4, Qt::DashLine);
+      d.mean->setPen(pen);
+      d.mean->setName(cv.name + " mean");
+      c->addSeries(d.mean);
+      d.mean->attachAxis(ax_);
+      d.mean->attachAxis(ay_);
+    }
+    if (!cv.subject.empty()) {
+      d.subject = line(cv.subject, nullptr, 0);
+      QPen pen(cv.color, 2.0, cv.dashed ? Qt::DashDotLine : Qt::SolidLine);
+      d.subject->setPen(pen);
+      d.subject->setName(cv.name);
+      c->addSeries(d.subject);
+      d.subject->attachAxis(ax_);
+      d.subject->attachAxis(ay_);
+    }
+    drawn_.push_back(d);
+  }
+  if (lo > hi) {
+    lo = -1;
+    hi = 1;
+  }
+  const double pad = std::max(1e-9, 0.08 * (hi - lo));
+  yMin_ = lo - pad;
+  yMax_ = hi + pad;
+  ay_->setRange(yMin_, yMax_);
+  ay_->applyNiceNumbers();
+  yMin_ = ay_->min();
+  yMax_ = ay_->max();
+  cursorSeries_ = new QLineSeries();
+  cursorSeries_->setPen(QPen(QColor(40, 40, 40), 1.2));
+  c->addSeries(cursorSeries_);
+  cursorSeries_->attachAxis(ax_);
+  cursorSeries_->attachAxis(ay_);
+  c->legend()->markers(cursorSeries_).value(0)->setVisible(false);
+  updateCursorSeries();
+}
+
+void CycleChart::setCursor(double percent) {
+  cursor_ = std::clamp(percent, 0.0, 100.0);
+  updateCursorSeries();
+}
+
+void CycleChart::updateCursorSeries() {
+  if (!cursorSeries_) return;
+  cursorSeries_->replace(QList<QPointF>{QPointF(cursor_, yMin_), QPointF(cursor_, yMax_)});
+}
+
+double CycleChart::cursorLineX() const {
+  if (!cursorSeries_ || cursorSeries_->count() == 0) return -1;
+  return cursorSeries_->at(0).x();
+}
+
+std::vector<QPointF> CycleChart::seriesPoints(int curve, const QString& which) const {
+  std::vector<QPointF> out;
+  if (curve < 0 || curve >= static_cast<int>(drawn_.size())) return out;
+  const Drawn& d = drawn_[static_cast<std::size_t>(curve)];
+  QLineSeries* s = which == "mean"    ? d.mean
+                   : which == "upper" ? d.upper
+                   : which == "lower" ? d.lower
+                                      : d.subject;
+  if (!s) return out;
+  const QList<QPointF> pts = s->points();
+  out.assign(pts.begin(), pts.end());
+  return out;
+}
+
+double CycleChart::percentAt(QPoint pos) const {
+  const QPointF scene = mapToScene(pos);
+  const QPointF chartPos = chart()->mapFromScene(scene);
+  const QPointF value = chart()->mapToValue(chartPos);
+  return std::clamp(value.x(), 0.0, 100.0);
+}
+
+void CycleChart::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton && chart()->plotArea().contains(
+                                           chart()->mapFromScene(mapToScene(e->pos())))) {
+    emit timeClicked(percentAt(e->pos()));
+    e->accept();
+    return;
+  }
+  QChartView::mousePressEvent(e);
+}
+
+void CycleChart::mouseMoveEvent(QMouseEvent* e) {
+  if (e->buttons() & Qt::LeftButton) {
+    emit timeClicked(percentAt(e->pos()));
+    e->accept();
+    return;
+  }
+  QChartView::mouseMoveEvent(e);
+}
+
+void CycleChart::contextMenuEvent(QContextMenuEvent* e) {
+  QMenu menu(this);
+  const QString base = spec_.id.isEmpty() ? QStringLiteral("chart") : spec_.id;
+  menu.addAction(tr("Export CSV…"), this, [this, base] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export CSV"), base + ".csv",
+                                                   tr("CSV (*.csv)"));
+    if (!p.isEmpty()) exportCsv(p);
+  });
+  menu.addAction(tr("Export PNG…"), this, [this, base] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export PNG"), base + ".png",
+                                                   tr("PNG image (*.png)"));
+    if (!p.isEmpty()) exportPng(p);
+  });
+  menu.addAction(tr("Export SVG…"), this, [this, base] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export SVG"), base + ".svg",
+                                                   tr("SVG image (*.svg)"));
+    if (!p.isEmpty()) exportSvg(p);
+  });
+  menu.exec(e->globalPos());
+}
+
+bool CycleChart::exportCsv(const QString& path) const {
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) return false;
+  QTextStream out(&f);
+  out << "# " << spec_.title << " (" << spec_.yLabel << ")\n";
+  out << "cycle_percent";
+  for (const ChartCurve& c : spec_.curves) {
+    if (!c.mean.empty()) out << ",\"" << c.name << " mean\"";
+    if (!c.sd.empty()) out << ",\"" << c.name << " sd\"";
+    if (!c.subject.empty()) out << ",\"" << c.name << " subject\"";
+  }
+  out << "\n";
+  for (int i = 0; i < kCycleSamples; ++i) {
+    out << i;
+    for (const ChartCurve& c : spec_.curves) {
+      for (const auto* v : {&c.mean, &c.sd, &c.subject}) {
+        if (v->empty()) continue;
+        out << ",";
+        if (i < static_cast<int>(v->size())) out << QString::number((*v)[i], 'g', 10);
+      }
+    }
+    out << "\n";
+  }
+  return true;
+}
+
+bool CycleChart::exportPng(const QString& path, QSize size) {
+  QImage img(size, QImage::Format_ARGB32);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing);
+  const QRectF old = chart()->geometry();
+  chart()->resize(size);
+  scene()->render(&p, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size));
+  p.end();
+  chart()->setGeometry(old);
+  return img.save(path, "PNG");
+}
+
+bool CycleChart::exportSvg(const QString& path, QSize size) {
+  QSvgGenerator gen;
+  gen.setFileName(path);
+  gen.setSize(size);
+  gen.setViewBox(QRect(QPoint(0, 0), size));
+  gen.setTitle(spec_.title);
+  gen.setDescription(QStringLiteral("Exosuit Workbench chart"));
+  QPainter p;
+  if (!p.begin(&gen)) return false;
+  const QRectF old = chart()->geometry();
+  chart()->resize(size);
+  scene()->render(&p, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size));
+  p.end();
+  chart()->setGeometry(old);
+  return QFile::exists(path);
+}
+
+ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
+  grid_ = new QGridLayout(this);
+  grid_->setContentsMargins(2, 2, 2, 2);
+  grid_->setSpacing(2);
+  placeholder_ = new QLabel(this);
+  placeholder_->setAlignment(Qt::AlignCenter);
+  placeholder_->setWordWrap(true);
+  placeholder_->setStyleSheet("color: #5a6270; font-size: 13px;");
+  grid_->addWidget(placeholder_, 0, 0);
+  placeholder_->hide();
+}
+
+CycleChart* ChartsPanel::chart(const QString& id) const {
+  for (CycleChart* c : charts_)
+    if (c->spec().id == id) return c;
+  return nullptr;
+}
+
+void ChartsPanel::setPlaceholder(const QString& text) {
+  for (CycleChart* c : charts_) c->hide();
+  placeholder_->setText(text);
+  placeholder_->show();
+}
+
+void ChartsPanel::setCharts(const std::vector<ChartSpec>& specs) {
+  placeholder_->hide();
+  // reuse widgets one for one, create or delete the difference
+  while (charts_.size() > specs.size()) {
+    delete charts_.back();
+    charts_.pop_back();
+  }
+  while (charts_.size() < specs.size()) {
+    auto* c = new CycleChart(this);
+    connect(c, &CycleChart::timeClicked, this, &ChartsPanel::timeClicked);
+    charts_.push_back(c);
+  }
+  const int cols = specs.size() > 4 ? 3 : 2;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    charts_[i]->setSpec(specs[i]);
+    charts_[i]->setCursor(cursor_);
+    grid_->addWidget(charts_[i], static_cast<int>(i) / cols, static_cast<int>(i) % cols);
+    charts_[i]->show();
+  }
+}
+
+void ChartsPanel::setCursor(double percent) {
+  cursor_ = percent;
+  for (CycleChart* c : charts_) c->setCursor(percent);
+}
+
+}  // namespace exo::widgets
