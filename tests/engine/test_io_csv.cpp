@@ -118,6 +118,12 @@ TEST(Dispatch, LoadTrialFindsCompanions) {
   EXPECT_TRUE(s.plates.empty());
   // CSV.
   EXPECT_EQ(exo::loadTrial({kTest + "csv/analytic_trial.csv"}).format, "CSV");
+  // C3D goes to the C3D reader (exo/c3d.hpp).
+  const exo::Trial c = exo::loadTrial({kData + "bmclab/Gait.c3d"});
+  EXPECT_EQ(c.format, "C3D");
+  EXPECT_EQ(c.frameCount, 487);  // c3d_headers.txt: frames 487, rate 100
+  EXPECT_DOUBLE_EQ(c.markerRate, 100.0);
+  EXPECT_EQ(c.plates.size(), 2u);
 }
 
 TEST(Dispatch, ClearErrors) {
@@ -138,4 +144,6 @@ TEST(Dispatch, ClearErrors) {
               kData + "opensim-rajagopal/grf_walk.xml", "needs its GRF .mot");
   expectError({kData + "nonexistent.trc"}, kData + "nonexistent.trc", "cannot open");
   expectError({}, "", "no input file");
+  expectError({kData + "bmclab/Gait.c3d", kData + "wbds/subjects.csv"}, kData + "wbds/subjects.csv",
+              "takes no other file");
 }

@@ -5,10 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#if __has_include("exo/c3d.hpp")
 #include "exo/c3d.hpp"
-#define EXO_HAVE_C3D 1
-#endif
 
 namespace exo {
 namespace {
@@ -115,11 +112,7 @@ Trial loadTrial(const std::vector<std::string>& files) {
   Trial t;
   if (!c3d.empty()) {
     if (files.size() > 1) throw InputError({files[1], -1, -1, -1, ""}, "a .c3d trial takes no other file");
-#ifdef EXO_HAVE_C3D
     t = readC3d(c3d[0]);
-#else
-    throw InputError({c3d[0], -1, -1, -1, ""}, "this build has no C3D reader");
-#endif
   } else if (!mkr.empty() || !grf.empty()) {
     std::string m = mkr.empty() ? "" : mkr[0], g = grf.empty() ? "" : grf[0];
     if (m.empty()) {

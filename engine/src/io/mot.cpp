@@ -247,7 +247,7 @@ void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<External
     ForcePlate pl;
     pl.name = l.appliedToBody.empty() ? l.name : l.appliedToBody;
     for (const auto& p : into.plates)
-      if (p.name == pl.name) pl.name += "#2";
+      if (p.name == pl.name) pl.name += "_2";
     pl.rate = rate;
     pl.startTime = mot.abscissa(0);
     pl.force.resize(n, 3);

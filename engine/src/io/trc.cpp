@@ -138,8 +138,8 @@ Trial readTrc(const std::string& path) {
     if (t.marker(mk.label)) {
       const std::string orig = mk.label;
       int k = 2;
-      while (t.marker(orig + "#" + std::to_string(k))) ++k;
-      mk.label = orig + "#" + std::to_string(k);
+      while (t.marker(orig + "_" + std::to_string(k))) ++k;
+      mk.label = orig + "_" + std::to_string(k);
       t.warnings.push_back(path + ": marker label " + orig + " appears twice; the second is " + mk.label);
     }
     t.markers.push_back(std::move(mk));
