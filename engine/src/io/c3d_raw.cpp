@@ -183,7 +183,7 @@ std::vector<RawParam> parseParameters(const ByteView& v, std::uint64_t start, st
     const int id = v.s8(pos + 1);
     if (nameLenSigned == 0 || id == 0) break;
     const int nameLen = std::abs(nameLenSigned);
-    v.need(pos + 2, static_cast<std::uint64_t>(nameLen) + 2, "parameter name",
+    v.need(pos, static_cast<std::uint64_t>(nameLen) + 4, "parameter name",
            "name length " + std::to_string(nameLen) + " runs past the end of the parameter section",
            end);
     std::string name = upper(trimRight(
@@ -399,7 +399,12 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
   auto fail = [&](std::int64_t off, const std::string& field, const std::string& problem) {
     v.fail(off, field, problem);
   };
-  auto paramOff = [&](const C3dParameter* p) { return p ? p->dataOffset : std::int64_t{-1}; };
+  // Offset for a message about a parameter: its data, else its group's record, else the section.
+  auto paramOff = [&](const C3dParameter* p, const char* group) {
+    if (p) return p->dataOffset;
+    if (const C3dGroup* g = f.group(group)) return g->offset;
+    return static_cast<std::int64_t>(paramStart);
+  };
 
   // --- Frames --------------------------------------------------------------------------------
   std::int64_t first = h.firstFrame, last = h.lastFrame;
@@ -554,16 +559,16 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
     const C3dParameter* scp = f.param("ANALOG", "SCALE");
     const C3dParameter* ofp = f.param("ANALOG", "OFFSET");
     if (sc.size() < nch)
-      fail(paramOff(scp), "ANALOG:SCALE",
+      fail(paramOff(scp, "ANALOG"), "ANALOG:SCALE",
            std::to_string(sc.size()) + " scale values for " + std::to_string(nch) +
                " analog channels");
     if (of.size() < nch)
-      fail(paramOff(ofp), "ANALOG:OFFSET",
+      fail(paramOff(ofp, "ANALOG"), "ANALOG:OFFSET",
            std::to_string(of.size()) + " offset values for " + std::to_string(nch) +
                " analog channels");
     for (std::size_t c = 0; c < nch; ++c) {
       if (!std::isfinite(sc[c]))
-        fail(paramOff(scp), "ANALOG:SCALE", "scale of channel " + std::to_string(c + 1) +
+        fail(paramOff(scp, "ANALOG"), "ANALOG:SCALE", "scale of channel " + std::to_string(c + 1) +
                                                 " is not finite");
       scale[c] = sc[c];
       offset[c] = unsignedAnalog ? countValue(of[c]) : of[c];
