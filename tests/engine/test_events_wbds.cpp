@@ -1,0 +1,351 @@
+// Events on the ten WBDS raw trials: plate contacts, foot assignment, anomaly flags, Zeni vs
+// plate initial contacts, strides. Prints the contacts table and the IC differences.
+#include "exo/error.hpp"
+#include "exo/events.hpp"
+#include "exo/signal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#if __has_include("exo/io.hpp")
+#include "exo/io.hpp"
+#define EXO_HAVE_WBDS_READER 1
+#endif
+
+namespace {
+
+const std::string kDir = std::string(EXO_SHARED_DATA) + "/wbds/";
+const int kSubjects[] = {27, 28, 29, 31, 33, 34, 35, 37, 41, 42};
+
+#ifdef EXO_HAVE_WBDS_READER
+exo::Trial load(int s) {
+  const std::string b = kDir + "WBDS" + std::to_string(s) + "walkO01C";
+  return exo::readWbdsTrial(b + "mkr.txt", b + "grf.txt");
+}
+#else
+// Until exo::readWbdsTrial (io-text) is on main: a minimal test-only reader of the two files
+// (mm → m, N·mm → N·m, rates from the data) so these tests run against the real trials.
+std::vector<std::vector<double>> table(const std::string& path, std::vector<std::string>& hdr) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, '\t');) {
+    while (!h.empty() && (h.back() == '\r' || h.back() == ' ')) h.pop_back();
+    hdr.push_back(h);
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::vector<double> r;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, '\t');) {
+      const std::size_t a = f.find_first_not_of(" \r");
+      r.push_back(a == std::string::npos || f.compare(a, 3, "NaN") == 0 ? std::nan("")
+                                                                       : std::stod(f));
+    }
+    while (r.size() < hdr.size()) r.push_back(std::nan(""));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+exo::Trial load(int s) {
+  const std::string b = kDir + "WBDS" + std::to_string(s) + "walkO01C";
+  std::vector<std::string> mh, gh;
+  const auto m = table(b + "mkr.txt", mh);
+  const auto g = table(b + "grf.txt", gh);
+  exo::Trial t;
+  t.name = "WBDS" + std::to_string(s) + "walkO01C";
+  t.files = {b + "mkr.txt", b + "grf.txt"};
+  t.format = "WBDS";
+  t.frameCount = static_cast<int>(m.size());
+  t.markerRate = std::round((m.size() - 1) / (m.back()[0] - m.front()[0]));
+  t.startTime = m.front()[0];
+  for (std::size_t c = 1; c + 2 < mh.size(); c += 3) {
+    exo::Marker mk;
+    mk.label = mh[c].substr(0, mh[c].size() - 1);
+    mk.xyz.resize(t.frameCount, 3);
+    for (int i = 0; i < t.frameCount; ++i)
+      for (int k = 0; k < 3; ++k) mk.xyz(i, k) = m[static_cast<std::size_t>(i)][c + k] / 1000.0;
+    t.markers.push_back(mk);
+  }
+  const double rate = g.size() == m.size() ? t.markerRate : 300.0;
+  for (int p = 0; p < 5; ++p) {
+    exo::ForcePlate fp;
+    fp.name = "plate " + std::to_string(p + 1);
+    fp.rate = rate;
+    fp.startTime = 0;
+    const int n = static_cast<int>(g.size());
+    fp.force.resize(n, 3);
+    fp.cop.resize(n, 3);
+    fp.freeMoment = exo::Track::Zero(n, 3);
+    for (int i = 0; i < n; ++i) {
+      const auto& r = g[static_cast<std::size_t>(i)];
+      const std::size_t c = 1 + 7 * static_cast<std::size_t>(p);
+      fp.force.row(i) << r[c], r[c + 1], r[c + 2];
+      fp.cop.row(i) << r[c + 3] / 1000, r[c + 4] / 1000, r[c + 5] / 1000;
+      fp.freeMoment(i, 1) = r[c + 6] / 1000;
+    }
+    t.plates.push_back(fp);
+  }
+  return t;
+}
+#endif
+
+exo::Track mid(const exo::Trial& t, const char* a, const char* b) {
+  return 0.5 * (t.marker(a)->xyz + t.marker(b)->xyz);
+}
+
+struct Processed {
+  exo::Trial raw, filtered;
+  exo::Feet feet;
+  exo::Track pelvis;
+  std::vector<exo::PlateContact> contacts;
+  std::vector<std::string> warnings;
+  std::vector<exo::GaitEvent> zeni;
+  exo::EventSet events;
+  std::vector<exo::Stride> strides[2];
+};
+
+const Processed& processed(int s) {
+  static std::map<int, Processed> cache;
+  auto it = cache.find(s);
+  if (it != cache.end()) return it->second;
+  Processed p;
+  p.raw = load(s);
+  p.filtered = exo::filterTrial(p.raw);
+  const exo::Trial& f = p.filtered;
+  p.feet[0] = {f.marker("R.Heel")->xyz, mid(f, "R.MT1", "R.MT5")};
+  p.feet[1] = {f.marker("L.Heel")->xyz, mid(f, "L.MT1", "L.MT5")};
+  p.pelvis = mid(f, "R.PSIS", "L.PSIS");
+  p.contacts = exo::detectContacts(p.raw, p.feet, {}, &p.warnings);
+  p.zeni = exo::zeniEvents(p.feet, p.pelvis, f.markerRate, f.startTime);
+  p.events = exo::combineEvents(p.contacts, p.zeni);
+  p.strides[0] = exo::findStrides(p.events.events, p.contacts, exo::Side::Right);
+  p.strides[1] = exo::findStrides(p.events.events, p.contacts, exo::Side::Left);
+  return cache.emplace(s, std::move(p)).first->second;
+}
+
+const exo::PlateContact* onPlate(const Processed& p, int plateNumber) {
+  for (const auto& c : p.contacts)
+    if (c.plate == plateNumber - 1) return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(EventsWbds, ContactsTable) {
+  std::printf("subj plate samples      start  end    side  peak N  foot/other mm  clean  note\n");
+  for (int s : kSubjects) {
+    const Processed& p = processed(s);
+    for (const auto& c : p.contacts)
+      std::printf("%4d %5d %4d-%-4d  %6.3f %6.3f  %-5s %6.0f  %5.0f/%-5.0f   %-5s  %s\n", s,
+                  c.plate + 1, c.firstSample + 1, c.lastSample + 1, c.start, c.end,
+                  exo::sideName(c.side), c.peakForce, 1e3 * c.footDistance,
+                  1e3 * c.otherFootDistance, c.clean ? "yes" : "no", c.note.c_str());
+    for (const auto& w : p.warnings) std::printf("     %d warning: %s\n", s, w.c_str());
+    for (const auto& w : p.filtered.warnings) std::printf("     %d signal: %s\n", s, w.c_str());
+  }
+}
+
+TEST(EventsWbds, EveryTrialHasItsPlateContacts) {
+  // Loaded plates per trial (MANIFEST.md; plate 5 never).
+  const std::map<int, std::set<int>> expected = {
+      {27, {1, 4}},       {28, {1, 2, 3, 4}}, {29, {1, 2, 4}},    {31, {1, 2, 4}},
+      {33, {1, 2, 4}},    {34, {1, 2, 3, 4}}, {35, {1, 2, 3, 4}}, {37, {1, 2, 3, 4}},
+      {41, {1, 2, 3, 4}}, {42, {1, 2, 3, 4}}};
+  for (int s : kSubjects) {
+    const Processed& p = processed(s);
+    std::set<int> got;
+    for (const auto& c : p.contacts) got.insert(c.plate + 1);
+    EXPECT_EQ(got, expected.at(s)) << "WBDS" << s;
+    EXPECT_EQ(p.contacts.size(), expected.at(s).size()) << "WBDS" << s << ": one contact per plate";
+  }
+}
+
+TEST(EventsWbds, FeetAlternateAlongTheWalkway) {
+  for (int s : kSubjects) {
+    const Processed& p = processed(s);
+    // In time order the plates are met 4 → 3 → 1 → 2 and feet alternate.
+    const std::vector<int> order = {4, 3, 1, 2};
+    std::vector<int> seen;
+    for (const auto& c : p.contacts) seen.push_back(c.plate + 1);
+    std::vector<int> expect;
+    for (int q : order)
+      if (std::find(seen.begin(), seen.end(), q) != seen.end()) expect.push_back(q);
+    EXPECT_EQ(seen, expect) << "WBDS" << s;
+    // Same foot on 4 & 1 and on 3 & 2, opposite feet between the pairs.
+    auto side = [&](int q) { return onPlate(p, q) ? static_cast<int>(onPlate(p, q)->side) : -1; };
+    if (side(4) >= 0 && side(1) >= 0) {
+      EXPECT_EQ(side(4), side(1)) << "WBDS" << s;
+    }
+    if (side(3) >= 0 && side(2) >= 0) {
+      EXPECT_EQ(side(3), side(2)) << "WBDS" << s;
+    }
+    if (side(4) >= 0 && side(3) >= 0) {
+      EXPECT_NE(side(4), side(3)) << "WBDS" << s;
+    }
+    if (side(1) >= 0 && side(2) >= 0) {
+      EXPECT_NE(side(1), side(2)) << "WBDS" << s;
+    }
+    for (std::size_t k = 1; k < p.contacts.size(); ++k)
+      EXPECT_NE(p.contacts[k].side, p.contacts[k - 1].side) << "WBDS" << s << " contact " << k;
+    for (const auto& c : p.contacts) {
+      // The assigned foot is clearly the nearer one.
+      EXPECT_LT(c.footDistance, 0.05) << "WBDS" << s << " plate " << c.plate + 1;
+      EXPECT_GT(c.otherFootDistance, 0.15) << "WBDS" << s << " plate " << c.plate + 1;
+    }
+  }
+}
+
+TEST(EventsWbds, AnomaliesAreFlagged) {
+  {  // 42 plate 4: 533 N → 0
+    const auto* c = onPlate(processed(42), 4);
+    ASSERT_NE(c, nullptr);
+    EXPECT_FALSE(c->clean);
+    EXPECT_TRUE(c->cleanStart);
+    EXPECT_FALSE(c->cleanEnd);
+    EXPECT_NE(c->note.find("533 N"), std::string::npos) << c->note;
+  }
+  {  // 37 plate 3: cut at 77 N
+    const auto* c = onPlate(processed(37), 3);
+    ASSERT_NE(c, nullptr);
+    EXPECT_FALSE(c->clean);
+    EXPECT_FALSE(c->cleanEnd);
+    EXPECT_NE(c->note.find("77 N"), std::string::npos) << c->note;
+  }
+  {  // 34 plate 3: one-sample dip merged, a single clean stance to sample 485
+    const auto* c = onPlate(processed(34), 3);
+    ASSERT_NE(c, nullptr);
+    EXPECT_TRUE(c->clean) << c->note;
+    EXPECT_EQ(c->firstSample + 1, 257);
+    EXPECT_EQ(c->lastSample + 1, 485);
+    EXPECT_NE(c->note.find("merged a 1-sample dip"), std::string::npos) << c->note;
+  }
+  {  // 33 plate 4: one-sample 63 N blip rejected; the stance starts at sample 39
+    const Processed& p = processed(33);
+    const auto* c = onPlate(p, 4);
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->firstSample + 1, 39);
+    EXPECT_TRUE(c->clean) << c->note;
+    bool warned = false;
+    for (const auto& w : p.warnings) warned |= w.find("plate 4: rejected a 1-sample blip (peak 63 N)") == 0;
+    EXPECT_TRUE(warned);
+  }
+  // Partial contacts (MANIFEST): 28 plate 2, 35 plate 3.
+  EXPECT_FALSE(onPlate(processed(28), 2)->clean);
+  EXPECT_FALSE(onPlate(processed(35), 3)->clean);
+  // Clean stances the MANIFEST lists as clean.
+  for (auto [s, q] : std::vector<std::pair<int, int>>{{27, 1}, {27, 4}, {29, 2}, {34, 1}, {34, 2},
+                                                      {34, 4}, {41, 2}, {41, 3}, {41, 4}, {42, 1},
+                                                      {42, 2}, {42, 3}, {37, 4}, {37, 2}})
+    EXPECT_TRUE(onPlate(processed(s), q)->clean) << "WBDS" << s << " plate " << q << ": "
+                                                  << onPlate(processed(s), q)->note;
+}
+
+TEST(EventsWbds, ZeniInitialContactsAgreeWithPlates) {
+  double allMax = 0, allSum = 0;
+  int allN = 0;
+  std::printf("subject  matched IC  mean(plate-Zeni) ms  max|diff| ms   TO matched  mean TO ms\n");
+  for (int s : kSubjects) {
+    const Processed& p = processed(s);
+    double sum = 0, mx = 0, tsum = 0;
+    int n = 0, tn = 0;
+    for (const auto& m : p.events.matches) {
+      if (m.kind == exo::GaitEvent::Kind::InitialContact) {
+        sum += m.difference();
+        mx = std::max(mx, std::abs(m.difference()));
+        ++n;
+      } else {
+        tsum += m.difference();
+        ++tn;
+      }
+    }
+    int cleanStarts = 0;
+    for (const auto& c : p.contacts) cleanStarts += c.cleanStart;
+    std::printf("WBDS%d   %d of %d     %+7.1f             %6.1f         %d         %+7.1f\n", s, n,
+                cleanStarts, n ? 1e3 * sum / n : 0.0, 1e3 * mx, tn, tn ? 1e3 * tsum / tn : 0.0);
+    // Every plate IC has its Zeni counterpart (unless the contact begins at the trial start,
+    // where the heel maximum is not an interior extremum).
+    int expectMatched = 0;
+    for (const auto& c : p.contacts)
+      expectMatched += c.cleanStart && c.start - p.raw.startTime > 0.1;
+    EXPECT_GE(n, expectMatched) << "WBDS" << s;
+    EXPECT_LT(mx, 0.05) << "WBDS" << s;  // within a few frames
+    allSum += sum;
+    allN += n;
+    allMax = std::max(allMax, mx);
+  }
+  std::printf("all subjects: %d matched ICs, mean %+.1f ms, max |diff| %.1f ms\n", allN,
+              1e3 * allSum / allN, 1e3 * allMax);
+}
+
+TEST(EventsWbds, StridesPerLegAndStancesOnPlates) {
+  for (int s : kSubjects) {
+    const Processed& p = processed(s);
+    std::printf("WBDS%d strides:", s);
+    for (int side = 0; side < 2; ++side)
+      for (const auto& st : p.strides[side])
+        std::printf("  %c %.3f-%.3f TO %.3f plate %d%s opp %.2f", exo::sideLetter(st.side),
+                    st.start, st.end, st.toeOff, st.plate + 1, st.stanceOnPlate ? "*" : "",
+                    st.contralateralContact);
+    std::printf("\n");
+    EXPECT_GE(p.strides[0].size() + p.strides[1].size(), 2u) << "WBDS" << s;
+    for (int side = 0; side < 2; ++side)
+      for (const auto& st : p.strides[side]) {
+        EXPECT_GT(st.end - st.start, 0.8) << "WBDS" << s;
+        EXPECT_LT(st.end - st.start, 1.8) << "WBDS" << s;
+        if (st.toeOff >= 0) {
+          const double stance = (st.toeOff - st.start) / (st.end - st.start);
+          EXPECT_GT(stance, 0.5) << "WBDS" << s;
+          EXPECT_LT(stance, 0.75) << "WBDS" << s;
+        }
+        if (st.contralateralContact >= 0) {
+          EXPECT_GT(st.contralateralContact, 0.4) << "WBDS" << s;
+          EXPECT_LT(st.contralateralContact, 0.6) << "WBDS" << s;
+        }
+      }
+  }
+  // Four clean contacts: the p4 → p1 stride and the p3 → p2 stride are both measured.
+  for (int s : {34, 41}) {
+    const Processed& p = processed(s);
+    int withStance[2] = {0, 0};
+    for (int side = 0; side < 2; ++side)
+      for (const auto& st : p.strides[side]) withStance[side] += st.stanceOnPlate;
+    EXPECT_GE(withStance[0], 1) << "WBDS" << s;
+    EXPECT_GE(withStance[1], 1) << "WBDS" << s;
+    const auto* c4 = onPlate(p, 4);
+    const auto* c3 = onPlate(p, 3);
+    for (const auto* c : {c4, c3}) {
+      bool found = false;
+      for (const auto& st : p.strides[static_cast<int>(c->side)])
+        if (st.plate == c->plate && st.stanceOnPlate) {
+          found = true;
+          const auto* next = onPlate(p, c == c4 ? 1 : 2);
+          EXPECT_NEAR(st.end, next->start, 1e-9) << "WBDS" << s << " stride ends on the next plate";
+        }
+      EXPECT_TRUE(found) << "WBDS" << s << " plate " << c->plate + 1;
+    }
+  }
+}
+
+TEST(EventsWbds, NormalizedStrideOfHeelHeight) {
+  const Processed& p = processed(34);
+  ASSERT_FALSE(p.strides[0].empty());
+  const exo::Stride& st = p.strides[0].front();
+  const exo::Track c = exo::normalizeCycle(p.feet[0].heel, p.filtered.markerRate,
+                                           p.filtered.startTime, st);
+  ASSERT_EQ(c.rows(), 101);
+  // IC at both ends: the heel is low (within 4 cm of its stance minimum) at 0 % and 100 %.
+  const double low = c.col(1).minCoeff();
+  EXPECT_LT(c(0, 1) - low, 0.04);
+  EXPECT_LT(c(100, 1) - low, 0.04);
+  EXPECT_GT(c.col(1).maxCoeff() - low, 0.1);  // heel rises in swing
+}
