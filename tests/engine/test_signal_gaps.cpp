@@ -7,10 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#if __has_include("exo/io.hpp")
 #include "exo/io.hpp"
-#define EXO_HAVE_WBDS_READER 1
-#endif
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -107,7 +104,6 @@ TEST(FillGaps, LeadingTrailingAndSeveralGaps) {
   EXPECT_EQ(exo::fillGaps(full, 10, "X").summary(), "");
 }
 
-#ifdef EXO_HAVE_WBDS_READER
 TEST(FillGapsWbds, RealMarkerTenFrameGapBelowOneMillimetre) {
   const std::string dir = std::string(EXO_SHARED_DATA) + "/wbds/";
   const exo::Trial tr = exo::readWbdsTrial(dir + "WBDS27walkO01Cmkr.txt", dir + "WBDS27walkO01Cgrf.txt");
@@ -123,9 +119,10 @@ TEST(FillGapsWbds, RealMarkerTenFrameGapBelowOneMillimetre) {
       worst = std::max(worst, (t - m->xyz).middleRows(start, 10).rowwise().norm().maxCoeff());
     }
     std::printf("WBDS27 %-8s 10-frame gaps every 25 frames: max error %.3f mm\n", label, worst * 1e3);
-    if (std::string(label) != "R.Heel" && std::string(label) != "L.MT5") EXPECT_LT(worst, 1e-3) << label;
+    if (std::string(label) != "R.Heel" && std::string(label) != "L.MT5") {
+      EXPECT_LT(worst, 1e-3) << label;
+    }
     worstAll = std::max(worstAll, worst);
   }
   std::printf("worst over markers: %.3f mm\n", worstAll * 1e3);
 }
-#endif

@@ -44,15 +44,27 @@ struct EventOptions {
   /// Peak below this fraction of the largest peak of the trial = partial (edge) contact, not
   /// clean (WBDS 28 plate 2: 124 N; WBDS 35 plate 3: 261 N).
   double partialFraction = 0.5;
-  /// Not clean when the COP is nearer the other foot in more than this fraction of the loaded
-  /// samples (two feet on one plate).
-  double otherFootFraction = 0.2;
+  /// Two feet on one plate: not clean when, in more than this fraction of the loaded samples,
+  /// the COP is nearer the other foot while that foot stands (heel or toe within groundHeight
+  /// m of its lowest position in the trial and slower than groundSpeed m/s horizontally).
+  double otherFootFraction = 0.1;
+  double groundHeight = 0.03;
+  double groundSpeed = 0.5;
+  /// When the plate states its corners: a contact whose COP at the first (last) loaded
+  /// sample lies within this distance of the plate border started (ended) with the foot
+  /// partly off the plate (heel behind it, toes beyond it): that event is not on the plate.
+  double edgeMargin = 0.005;
   /// Foot assignment uses the plate samples with Fy ≥ this fraction of the contact's peak.
   double copLoadFraction = 0.2;
   double zeniMinSeparation = 0.6;  ///< s: same-foot Zeni events are at least this far apart
   double zeniProminence = 0.02;    ///< m: an extremum must stand out this much on both sides
   double matchTolerance = 0.1;     ///< s: a Zeni and a plate event this close are the same event
-  double consistencyWarn = 0.04;   ///< s: warn when a matched pair differs by more
+  double consistencyWarn = 0.05;   ///< s: warn when a matched pair differs by more
+  /// Shift the unmatched Zeni events by the trial's mean plate − Zeni difference (per event
+  /// kind) when the trial has at least one matched pair of that kind. Zeni's heel maximum
+  /// precedes the 20 N plate crossing systematically (≈ 20–40 ms on WBDS), so without the
+  /// shift a stride from a plate IC to a Zeni IC would be short by that much.
+  bool correctZeniBias = true;
 };
 
 /// One foot contact on one force plate.
@@ -68,7 +80,8 @@ struct PlateContact {
   double peakForce = 0;      ///< N, vertical
   double footDistance = 0;   ///< m, mean horizontal distance COP → assigned foot (heel–toe)
   double otherFootDistance = 0;  ///< m, the same for the other foot
-  double otherFootCloser = 0;    ///< fraction of samples where the other foot is nearer
+  /// fraction of loaded samples where the COP is nearer the other foot and that foot stands
+  double otherFootCloser = 0;
   bool cleanStart = true;    ///< `start` is a real initial contact
   bool cleanEnd = true;      ///< `end` is a real toe-off
   bool clean = true;         ///< whole stance measured: usable for inverse dynamics
@@ -78,7 +91,8 @@ struct PlateContact {
 /// Plate contacts of a trial, in order of start time. Per plate: loaded runs (Fy > threshold),
 /// dips ≤ maxDip merged, runs shorter than minContact rejected (reported in `warnings`), then
 /// flags: start at the first / end at the last recorded sample (not clean start / end), abrupt
-/// end (abruptDropForce), partial (partialFraction), two feet (otherFootFraction). Each contact
+/// end (abruptDropForce), partial (partialFraction), two feet (otherFootFraction), start or
+/// end at the plate border (edgeMargin, when Trial::plates[i].corners are known). Each contact
 /// is assigned to the foot whose heel–toe segment is nearer (horizontal X–Z distance) to the
 /// COP over the samples with Fy ≥ copLoadFraction · peak. Throws InputError when the feet
 /// tracks do not match the marker frame count or a plate has mismatched rows.
@@ -109,14 +123,18 @@ struct EventMatch {
 
 struct EventSet {
   std::vector<GaitEvent> events;     ///< sorted by time
-  std::vector<EventMatch> matches;   ///< consistency check plate vs Zeni
+  std::vector<EventMatch> matches;   ///< consistency check plate vs Zeni (uncorrected Zeni)
   std::vector<std::string> warnings;
+  double icBias = 0;  ///< s, mean plate − Zeni IC difference added to unmatched Zeni ICs
+  double toBias = 0;  ///< s, the same for toe-offs
 };
 
 /// Plate events where the plate saw them (IC of contacts with cleanStart, toe-off of contacts
 /// with cleanEnd; source = plate name), Zeni events elsewhere. A Zeni event within
 /// matchTolerance of a plate event of the same foot and kind is replaced by it and recorded in
-/// `matches`; pairs differing by more than consistencyWarn add a warning.
+/// `matches`; pairs differing by more than consistencyWarn add a warning. With
+/// correctZeniBias the remaining Zeni events are shifted by the mean difference of their kind
+/// (source "Zeni 2008, bias-corrected").
 EventSet combineEvents(const std::vector<PlateContact>& contacts,
                        const std::vector<GaitEvent>& zeni, const EventOptions& options = {});
 

@@ -91,6 +91,8 @@ struct GapReport {
   std::vector<std::pair<int, int>> filled;  ///< interior gaps that were filled
   int leadingNaN = 0;   ///< frames of NaN at the start, left as NaN (no extrapolation)
   int trailingNaN = 0;  ///< frames of NaN at the end, left as NaN
+  /// interior gaps longer than maxGap left as NaN (only when not throwing on long gaps)
+  std::vector<std::pair<int, int>> unfilled;
   bool empty = false;   ///< the track has no valid frame at all (left untouched)
   int filledFrames() const;
   /// "R.TT: filled frames 401–409" style summary; empty string when nothing happened.
@@ -103,9 +105,10 @@ struct GapReport {
 /// the spline uses what there is, down to linear with two points). Leading and trailing NaN runs
 /// are left as NaN and reported: extrapolating a marker is not filling it — later stages
 /// must use the valid span. A gap longer than `maxGap` throws InputError naming the marker
-/// (field = label) and the frame range (frame = first missing frame) and changes nothing.
+/// (field = label) and the frame range (frame = first missing frame) and changes nothing —
+/// unless `throwOnLongGap` is false: then long gaps are left NaN and listed in `unfilled`.
 GapReport fillGaps(Track& track, int maxGap = 10, const std::string& label = "marker",
-                   int context = 10);
+                   int context = 10, bool throwOnLongGap = true);
 
 /// Natural cubic spline through (t[i], y[i]) (t strictly increasing, ≥ 2 points; 2 points give
 /// a straight line) evaluated at `at` (values outside [t0, tn] are extrapolated with the end
@@ -114,11 +117,11 @@ Eigen::VectorXd cubicSpline(const Eigen::VectorXd& t, const Eigen::VectorXd& y,
                             const Eigen::VectorXd& at);
 
 /// Low-pass of a marker track (frames × 3) sampled at `fs`: gaps ≤ maxGap are filled first
-/// (longer ones throw InputError naming `label` and the frames), the valid span between
-/// leading/trailing NaN runs is filtered, and those runs stay NaN. `report` (optional) receives
-/// what the gap filling did.
+/// (longer ones throw InputError naming `label` and the frames, or with throwOnLongGap = false
+/// stay NaN), then every NaN-free run is filtered on its own (each with its own reflective
+/// padding) and NaN frames stay NaN. `report` (optional) receives what the gap filling did.
 Track lowPass(const Track& track, double fs, const LowPass& lp, const std::string& label,
-              int maxGap = 10, GapReport* report = nullptr);
+              int maxGap = 10, GapReport* report = nullptr, bool throwOnLongGap = true);
 
 // ---------------------------------------------------------------------------------------------
 // Resampling
@@ -181,6 +184,10 @@ struct SignalOptions {
   LowPass markers;            ///< marker low-pass (default 2nd order, 10 Hz, zero lag)
   LowPass plates;             ///< plate force / COP / free moment low-pass (same default)
   int maxGap = 10;            ///< longest marker gap filled (frames)
+  /// A longer gap throws InputError (METHOD.md: the trial is unusable). false = leave it NaN,
+  /// filter the runs either side separately and add a warning (for stages such as events that
+  /// do not need the marker).
+  bool throwOnLongGap = true;
   double copThreshold = 20;   ///< N, vertical force above which the COP is meaningful
   bool resamplePlates = true; ///< put the plates on the marker clock
 };

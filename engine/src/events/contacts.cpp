@@ -3,6 +3,7 @@
 #include "exo/events.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace exo {
@@ -26,6 +27,32 @@ double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
 
 bool finiteRow(const Track& t, Eigen::Index i) { return t.row(i).allFinite(); }
 
+/// Horizontal (X–Z) distance from p to the border of the polygon `corners`.
+double outlineEdgeDistance(const Vec3& p, const std::vector<Vec3>& corners) {
+  double best = 1e300;
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    best = std::min(best, segmentDistance(p, corners[i], corners[(i + 1) % corners.size()]));
+  return best;
+}
+
+/// Per frame: is this marker standing (low and slow)?
+std::vector<char> grounded(const Track& t, double rate, double height, double speed) {
+  const Eigen::Index n = t.rows();
+  std::vector<char> g(static_cast<std::size_t>(n), 0);
+  double minY = 1e300;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (t.row(i).allFinite()) minY = std::min(minY, t(i, 1));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!t.row(i).allFinite() || t(i, 1) > minY + height) continue;
+    const Eigen::Index a = std::max<Eigen::Index>(0, i - 1), b = std::min<Eigen::Index>(n - 1, i + 1);
+    if (a == b || !t.row(a).allFinite() || !t.row(b).allFinite()) continue;
+    const double vx = (t(b, 0) - t(a, 0)) * rate / static_cast<double>(b - a);
+    const double vz = (t(b, 2) - t(a, 2)) * rate / static_cast<double>(b - a);
+    g[static_cast<std::size_t>(i)] = std::hypot(vx, vz) < speed;
+  }
+  return g;
+}
+
 struct Run {
   int a, b;  // inclusive sample range above threshold
   std::vector<int> dips;
@@ -46,6 +73,16 @@ std::vector<PlateContact> detectContacts(const Trial& trial, const Feet& feet,
     throw InputError({trial.name, -1, -1, -1, "markerRate"}, "marker rate must be positive");
   auto note = [&](const std::string& s) {
     if (warnings) warnings->push_back(s);
+  };
+
+  std::array<std::array<std::vector<char>, 2>, 2> ground;  // [side][heel, toe]
+  for (int s = 0; s < 2; ++s) {
+    ground[s][0] = grounded(feet[s].heel, trial.markerRate, o.groundHeight, o.groundSpeed);
+    ground[s][1] = grounded(feet[s].toe, trial.markerRate, o.groundHeight, o.groundSpeed);
+  }
+  auto stands = [&](int s, Eigen::Index m) {
+    const std::size_t k = static_cast<std::size_t>(m);
+    return ground[s][0][k] || ground[s][1][k];
   };
 
   std::vector<PlateContact> out;
@@ -131,34 +168,39 @@ std::vector<PlateContact> detectContacts(const Trial& trial, const Feet& feet,
       // Force-weighted mean COP and foot assignment.
       double wsum = 0, cx = 0, cz = 0;
       double dist[2] = {0, 0};
-      int used = 0, otherCloser = 0;
-      std::vector<int> closer;  // per used sample: 0 = right nearer, 1 = left nearer
+      int used = 0;
+      struct Sample {
+        double d[2];
+        bool stands[2];
+        bool strong;
+      };
+      std::vector<Sample> samples;
       for (int k = r.a; k <= r.b; ++k) {
         const double f = fy(k);
-        if (!(f > 0) || !p.cop.row(k).allFinite()) continue;
+        if (!(f > thr) || !p.cop.row(k).allFinite()) continue;
         wsum += f;
         cx += f * p.cop(k, 0);
         cz += f * p.cop(k, 2);
-        if (f < o.copLoadFraction * c.peakForce) continue;
-        const double t = timeOf(k);
-        const long fr = std::lround((t - trial.startTime) * trial.markerRate);
+        const long fr = std::lround((timeOf(k) - trial.startTime) * trial.markerRate);
         if (fr < 0 || fr >= trial.frameCount) continue;
         const Eigen::Index m = static_cast<Eigen::Index>(fr);
+        Sample smp{};
         bool ok = true;
-        double d[2];
-        for (int s = 0; s < 2; ++s) {
-          if (!finiteRow(feet[s].heel, m) || !finiteRow(feet[s].toe, m)) {
-            ok = false;
-            break;
-          }
-          d[s] = segmentDistance(p.cop.row(k).transpose(), feet[s].heel.row(m).transpose(),
-                                 feet[s].toe.row(m).transpose());
+        for (int s = 0; s < 2 && ok; ++s) {
+          ok = finiteRow(feet[s].heel, m) && finiteRow(feet[s].toe, m);
+          if (!ok) break;
+          smp.d[s] = segmentDistance(p.cop.row(k).transpose(), feet[s].heel.row(m).transpose(),
+                                     feet[s].toe.row(m).transpose());
+          smp.stands[s] = stands(s, m);
         }
         if (!ok) continue;
-        dist[0] += d[0];
-        dist[1] += d[1];
-        closer.push_back(d[1] < d[0] ? 1 : 0);
-        ++used;
+        smp.strong = f >= o.copLoadFraction * c.peakForce;
+        if (smp.strong) {
+          dist[0] += smp.d[0];
+          dist[1] += smp.d[1];
+          ++used;
+        }
+        samples.push_back(smp);
       }
       if (wsum > 0) {
         c.meanCopX = cx / wsum;
@@ -172,12 +214,30 @@ std::vector<PlateContact> detectContacts(const Trial& trial, const Feet& feet,
         c.side = static_cast<Side>(s);
         c.footDistance = dist[s] / used;
         c.otherFootDistance = dist[1 - s] / used;
-        for (int v : closer) otherCloser += v != s;
-        c.otherFootCloser = static_cast<double>(otherCloser) / used;
+        int other = 0;
+        for (const Sample& q : samples) other += q.d[1 - s] < q.d[s] && q.stands[1 - s];
+        c.otherFootCloser = static_cast<double>(other) / static_cast<double>(samples.size());
         if (c.otherFootCloser > o.otherFootFraction) {
-          c.clean = c.cleanEnd = false;  // the force ends with the later foot
-          notes.push_back("COP nearer the other foot in " + fmt("%.0f", 100 * c.otherFootCloser) +
-                          " % of the stance: both feet on the plate?");
+          // Neither crossing belongs to one foot: the force starts with one, ends with the other.
+          c.clean = c.cleanStart = c.cleanEnd = false;
+          notes.push_back("the " + std::string(sideName(static_cast<Side>(1 - s))) +
+                          " foot also stands on the plate: COP nearer it in " +
+                          fmt("%.0f", 100 * c.otherFootCloser) + " % of the loaded samples");
+        }
+      }
+      // Border contacts.
+      if (p.corners.size() >= 3) {
+        const double dStart = outlineEdgeDistance(p.cop.row(r.a).transpose(), p.corners);
+        const double dEnd = outlineEdgeDistance(p.cop.row(r.b).transpose(), p.corners);
+        if (dStart < o.edgeMargin) {
+          c.clean = c.cleanStart = false;
+          notes.push_back("first loaded at the plate border (COP " + fmt("%.0f", 1e3 * dStart) +
+                          " mm from it): the foot landed partly off the plate");
+        }
+        if (dEnd < o.edgeMargin && c.cleanEnd) {
+          c.clean = c.cleanEnd = false;
+          notes.push_back("last loaded at the plate border (COP " + fmt("%.0f", 1e3 * dEnd) +
+                          " mm from it): the foot left partly off the plate");
         }
       }
       if (!c.cleanStart || !c.cleanEnd) c.clean = false;

@@ -100,6 +100,9 @@ EventSet combineEvents(const std::vector<PlateContact>& contacts,
       plateEvents.push_back({{GaitEvent::Kind::ToeOff, c.side, c.end, c.plateName}, c.plate});
   }
   std::vector<bool> used(plateEvents.size(), false);
+  std::vector<GaitEvent> unmatched;
+  double sum[2] = {0, 0};
+  int count[2] = {0, 0};
   for (const GaitEvent& z : zeni) {
     int best = -1;
     double bestDt = o.matchTolerance;
@@ -113,20 +116,34 @@ EventSet combineEvents(const std::vector<PlateContact>& contacts,
       }
     }
     if (best < 0) {
-      set.events.push_back(z);
+      unmatched.push_back(z);
       continue;
     }
     used[static_cast<std::size_t>(best)] = true;
     const PlateEvent& p = plateEvents[static_cast<std::size_t>(best)];
     EventMatch m{z.side, z.kind, p.plate, p.ev.time, z.time};
     set.matches.push_back(m);
+    const int kind = z.kind == GaitEvent::Kind::InitialContact ? 0 : 1;
+    sum[kind] += m.difference();
+    ++count[kind];
     if (std::abs(m.difference()) > o.consistencyWarn)
       set.warnings.push_back(std::string(sideName(z.side)) + " " +
-                             (z.kind == GaitEvent::Kind::InitialContact ? "initial contact"
-                                                                        : "toe-off") +
-                             " on " + p.ev.source + " at " + fmt("%.3f", p.ev.time) +
+                             (kind == 0 ? "initial contact" : "toe-off") + " on " + p.ev.source +
+                             " at " + fmt("%.3f", p.ev.time) +
                              " s differs from the kinematic (Zeni) estimate by " +
                              fmt("%.0f", 1e3 * m.difference()) + " ms");
+  }
+  if (o.correctZeniBias) {
+    set.icBias = count[0] ? sum[0] / count[0] : 0.0;
+    set.toBias = count[1] ? sum[1] / count[1] : 0.0;
+  }
+  for (GaitEvent z : unmatched) {
+    const bool ic = z.kind == GaitEvent::Kind::InitialContact;
+    if (o.correctZeniBias && count[ic ? 0 : 1] > 0) {
+      z.time += ic ? set.icBias : set.toBias;
+      z.source = "Zeni 2008, bias-corrected";
+    }
+    set.events.push_back(z);
   }
   for (const PlateEvent& p : plateEvents) set.events.push_back(p.ev);
   std::sort(set.events.begin(), set.events.end(),

@@ -66,7 +66,7 @@ Trial filterTrial(const Trial& trial, const SignalOptions& o) {
                            std::to_string(trial.frameCount));
     GapReport rep;
     try {
-      m.xyz = lowPass(m.xyz, trial.markerRate, o.markers, m.label, o.maxGap, &rep);
+      m.xyz = lowPass(m.xyz, trial.markerRate, o.markers, m.label, o.maxGap, &rep, o.throwOnLongGap);
     } catch (const InputError& e) {
       ErrorLocation w = e.where();
       if (w.file.empty()) w.file = trial.files.empty() ? trial.name : trial.files.front();

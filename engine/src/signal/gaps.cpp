@@ -38,6 +38,8 @@ std::string GapReport::summary() const {
   auto add = [&](const std::string& part) {
     s += s.empty() ? label + ": " + part : "; " + part;
   };
+  for (const auto& [a, b] : unfilled)
+    add(range(a, b) + " missing (" + std::to_string(b - a + 1) + " frames, too long to fill): left NaN");
   if (leadingNaN > 0) add("missing in the first " + std::to_string(leadingNaN) + " frames (left NaN)");
   if (trailingNaN > 0) add("missing in the last " + std::to_string(trailingNaN) + " frames (left NaN)");
   return s;
@@ -88,7 +90,8 @@ Eigen::VectorXd cubicSpline(const Eigen::VectorXd& t, const Eigen::VectorXd& y,
   return out;
 }
 
-GapReport fillGaps(Track& track, int maxGap, const std::string& label, int context) {
+GapReport fillGaps(Track& track, int maxGap, const std::string& label, int context,
+                   bool throwOnLongGap) {
   GapReport rep;
   rep.label = label;
   const int n = static_cast<int>(track.rows());
@@ -113,7 +116,7 @@ GapReport fillGaps(Track& track, int maxGap, const std::string& label, int conte
     i = j;
   }
   for (const auto& [a, b] : gaps)
-    if (b - a + 1 > maxGap)
+    if (b - a + 1 > maxGap && throwOnLongGap)
       throw InputError({"", -1, a, -1, label},
                        "marker '" + label + "' is missing in " + range(a, b) + " (" +
                            std::to_string(b - a + 1) + " frames), longer than the " +
@@ -121,6 +124,10 @@ GapReport fillGaps(Track& track, int maxGap, const std::string& label, int conte
                            "-frame limit for gap filling: the trial is unusable for this marker");
   const int ctx = std::max(context, 2);
   for (const auto& [a, b] : gaps) {
+    if (b - a + 1 > maxGap) {
+      rep.unfilled.emplace_back(a, b);
+      continue;
+    }
     // Valid frames on each side, up to ctx, stopping at the previous/next missing frame. The
     // original (unfilled) neighbourhood is used: gaps are filled left to right, so a previous
     // gap already filled counts as valid, which only adds spline support.
@@ -145,17 +152,22 @@ GapReport fillGaps(Track& track, int maxGap, const std::string& label, int conte
 }
 
 Track lowPass(const Track& track, double fs, const LowPass& lp, const std::string& label,
-              int maxGap, GapReport* report) {
+              int maxGap, GapReport* report, bool throwOnLongGap) {
   Track t = track;
-  GapReport rep = fillGaps(t, maxGap, label);
+  GapReport rep = fillGaps(t, maxGap, label, 10, throwOnLongGap);
   if (report) *report = rep;
   if (rep.empty) return t;
   const int n = static_cast<int>(t.rows());
-  const int a = rep.leadingNaN, len = n - rep.leadingNaN - rep.trailingNaN;
   const SosFilter f = butterworthLowPass(lp.order, lp.cutoff, fs);
-  for (int c = 0; c < 3; ++c) {
-    const Eigen::VectorXd seg = t.col(c).segment(a, len);
-    t.col(c).segment(a, len) = filtfilt(f, seg, lp.padding, label);
+  for (int a = 0; a < n; ++a) {
+    if (!frameValid(t, a)) continue;
+    int b = a;
+    while (b + 1 < n && frameValid(t, b + 1)) ++b;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::VectorXd seg = t.col(c).segment(a, b - a + 1);
+      t.col(c).segment(a, b - a + 1) = filtfilt(f, seg, lp.padding, label);
+    }
+    a = b;
   }
   return t;
 }
