@@ -3,6 +3,7 @@
 #include "exo/angles.hpp"
 #include "exo/error.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <numbers>
