@@ -1,0 +1,238 @@
+// CableEvaluator: design → immutable population result, recomputing only changed subsystems.
+#include "exo/cable.hpp"
+#include "exo/error.hpp"
+
+#include <cmath>
+
+namespace exo {
+
+const SubsystemResult* CableResult::find(Joint j, Side s) const {
+  for (const auto& r : subsystems)
+    if (r && r->subsystem.joint == j && r->subsystem.side == s) return r.get();
+  return nullptr;
+}
+
+CableEvaluator::CableEvaluator(std::shared_ptr<const CablePopulation> population)
+    : population_(std::move(population)), ws_(makeCableWorkspace()) {
+  if (!population_ || population_->subjects.empty()) {
+    ErrorLocation w;
+    w.field = "population";
+    throw InputError(w, "a cable evaluation needs at least one subject");
+  }
+}
+
+CableEvaluator::~CableEvaluator() = default;
+
+namespace {
+
+void initCurve(CurveSet& c, int n) { c.perSubject.resize(kCycleSamples, n); }
+
+void finishCurve(CurveSet& c) {
+  const auto n = c.perSubject.cols();
+  c.mean = c.perSubject.rowwise().mean();
+  if (n < 2) {
+    c.sd.setZero();
+    return;
+  }
+  c.sd = ((c.perSubject.colwise() - c.mean).array().square().rowwise().sum() /
+          static_cast<double>(n - 1))
+             .sqrt()
+             .matrix();
+}
+
+template <class Pred>
+std::vector<PhaseInterval> runs(Pred pred) {
+  std::vector<PhaseInterval> out;
+  int start = -1;
+  for (int i = 0; i <= kCycleSamples; ++i) {
+    const bool on = i < kCycleSamples && pred(i);
+    if (on && start < 0) start = i;
+    if (!on && start >= 0) {
+      out.push_back({static_cast<double>(start), static_cast<double>(i - 1)});
+      start = -1;
+    }
+  }
+  return out;
+}
+
+/// Second-order derivative over the cycle samples (central inside, one-sided at the ends).
+void differentiate(const double* x, double dt, double* v) {
+  const int n = kCycleSamples;
+  for (int i = 1; i + 1 < n; ++i) v[i] = (x[i + 1] - x[i - 1]) / (2 * dt);
+  v[0] = (-3 * x[0] + 4 * x[1] - x[2]) / (2 * dt);
+  v[n - 1] = (3 * x[n - 1] - 4 * x[n - 2] + x[n - 3]) / (2 * dt);
+}
+
+}  // namespace
+
+std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, int index) {
+  const CableSubsystem& c = d.subsystems[static_cast<std::size_t>(index)];
+  if (!c.enabled) return nullptr;
+  const auto& subjects = population_->subjects;
+  const int ns = static_cast<int>(subjects.size());
+  auto r = std::make_shared<SubsystemResult>();
+  r->index = index;
+  r->subsystem = c;
+  r->pointCount = c.pointCount();
+  for (CurveSet* cs : {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension,
+                       &r->motorTorque, &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation,
+                       &r->motorPosition})
+    initCurve(*cs, ns);
+  for (auto& jm : r->momentArm)
+    for (auto& a : jm) initCurve(a, ns);
+  for (auto& jm : r->cableMoment)
+    for (auto& a : jm) initCurve(a, ns);
+  r->flags.resize(kCycleSamples, ns);
+  r->summary.resize(static_cast<std::size_t>(ns));
+  r->path.resize(static_cast<std::size_t>(ns) * kCycleSamples *
+                 static_cast<std::size_t>(r->pointCount));
+
+  const std::string field = "subsystems[" + std::to_string(index) + "] (" + c.name + ")";
+  const Actuator& act = c.actuator;
+  const double torquePerTension = act.pulleyRadius / (act.gearRatio * act.efficiency);
+  const double speedPerReel = act.gearRatio / act.pulleyRadius;
+  const int j = static_cast<int>(c.joint);
+  const int ref = d.reference == ExtensionReference::OwnContact ? kReferenceSample : 0;
+
+  for (int s = 0; s < ns; ++s) {
+    const CableSubject& subj = subjects[static_cast<std::size_t>(s)];
+    const CableFrameData fd = evaluateCable(subj, c, *ws_, field);
+    const PoseSamples& L = *fd.length;
+    const double L0 = L[ref];
+    const double dt = subj.duration / (kCycleSamples - 1);
+    auto col = [s](CurveSet& cs) { return cs.perSubject.col(s).data(); };
+    double* len = col(r->length);
+    double* ext = col(r->extension);
+    double* extH = col(r->extensionPerHeight);
+    double* dem = col(r->demand);
+    double* ten = col(r->tension);
+    double* tm = col(r->motorTorque);
+    double* vr = col(r->reelSpeed);
+    double* wm = col(r->motorSpeed);
+    double* pw = col(r->power);
+    double* el = col(r->elongation);
+    double* mp = col(r->motorPosition);
+    for (int i = 0; i < kCycleSamples; ++i) {
+      len[i] = L[i];
+      ext[i] = L[i] - L0;
+      extH[i] = ext[i] / subj.height;
+      dem[i] = (*fd.demand)[i];
+      ten[i] = (*fd.tension)[i];
+    }
+    differentiate(ext, dt, vr);
+    CableSubjectSummary& sum = r->summary[static_cast<std::size_t>(s)];
+    double peakSide = 0;
+    for (int jj = 0; jj < kJointCount; ++jj)
+      for (int a = 0; a < 3; ++a) {
+        const PoseSamples& arm = fd.arm[3 * jj + a];
+        double* ma = col(r->momentArm[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
+        double* cm =
+            col(r->cableMoment[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
+        for (int i = 0; i < kCycleSamples; ++i) {
+          ma[i] = arm[i];
+          cm[i] = ten[i] * arm[i];
+        }
+      }
+    {
+      const double* sx = col(r->cableMoment[static_cast<std::size_t>(j)][0]);
+      const double* sy = col(r->cableMoment[static_cast<std::size_t>(j)][1]);
+      for (int i = 0; i < kCycleSamples; ++i) peakSide = std::max(peakSide, std::hypot(sx[i], sy[i]));
+    }
+    int idleCount = 0;
+    for (int i = 0; i < kCycleSamples; ++i) {
+      const double T = ten[i];
+      tm[i] = T * torquePerTension;
+      wm[i] = speedPerReel * vr[i];
+      pw[i] = T * vr[i];
+      el[i] = cableElongation(c, T);
+      mp[i] = ext[i] - el[i];
+      std::uint8_t f = fd.flags[i];
+      if (std::abs(tm[i]) > act.continuousTorque) f |= kFlagOverTorque;
+      if (T * act.pulleyRadius > act.gearboxContinuousTorque) f |= kFlagOverGearbox;
+      if (T > 0 && std::abs(wm[i]) > act.maxSpeed) f |= kFlagOverSpeed;
+      r->flags(i, s) = f;
+      if (T > sum.peakTension) {
+        sum.peakTension = T;
+        sum.peakTensionPhase = i;
+      }
+      if (T == 0) ++idleCount;
+      sum.peakMotorTorque = std::max(sum.peakMotorTorque, tm[i]);
+      sum.peakMotorSpeed = std::max(sum.peakMotorSpeed, std::abs(wm[i]));
+      sum.peakPower = std::max(sum.peakPower, std::abs(pw[i]));
+      sum.maxShortening = std::max(sum.maxShortening, -ext[i]);
+      sum.maxLengthening = std::max(sum.maxLengthening, ext[i]);
+      sum.maxElongation = std::max(sum.maxElongation, el[i]);
+    }
+    sum.peakSideMoment = peakSide;
+    sum.idleFraction = static_cast<double>(idleCount) / kCycleSamples;
+    sum.idle = runs([&](int i) { return ten[i] == 0; });
+    sum.push = runs([&](int i) { return (r->flags(i, s) & kFlagPush) != 0; });
+    sum.overload = runs([&](int i) { return (r->flags(i, s) & kFlagOverload) != 0; });
+    for (const PhaseInterval& p : sum.idle)
+      if (p.end - p.start > sum.longestIdle.end - sum.longestIdle.start ||
+          (sum.longestIdle.end == 0 && sum.longestIdle.start == 0))
+        sum.longestIdle = p;
+    const int np = r->pointCount;
+    for (int i = 0; i < kCycleSamples; ++i)
+      for (int p = 0; p < np; ++p)
+        r->path[(static_cast<std::size_t>(s) * kCycleSamples + static_cast<std::size_t>(i)) *
+                    static_cast<std::size_t>(np) +
+                static_cast<std::size_t>(p)] =
+            Vec3(fd.pos[3 * p][i], fd.pos[3 * p + 1][i], fd.pos[3 * p + 2][i]);
+  }
+
+  for (CurveSet* cs : {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension,
+                       &r->motorTorque, &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation,
+                       &r->motorPosition})
+    finishCurve(*cs);
+  for (auto& jm : r->momentArm)
+    for (auto& a : jm) finishCurve(a);
+  for (auto& jm : r->cableMoment)
+    for (auto& a : jm) finishCurve(a);
+  return r;
+}
+
+std::shared_ptr<const CableResult> CableEvaluator::evaluate(const Design& d) {
+  validateDesign(d);
+  auto out = std::make_shared<CableResult>();
+  out->revision = ++revision_;
+  out->design = d;
+  for (const CableSubject& s : population_->subjects) {
+    out->subjectIds.push_back(s.id);
+    out->heights.push_back(s.height);
+  }
+  const bool comparable = last_ && last_->design.reference == d.reference;
+  out->subsystems.resize(d.subsystems.size());
+  for (std::size_t i = 0; i < d.subsystems.size(); ++i) {
+    if (comparable && i < last_->design.subsystems.size() &&
+        last_->design.subsystems[i] == d.subsystems[i]) {
+      out->subsystems[i] = last_->subsystems[i];
+    } else {
+      out->subsystems[i] = compute(d, static_cast<int>(i));
+    }
+  }
+  last_ = out;
+  return out;
+}
+
+std::shared_ptr<const CableResult> CableEvaluator::evaluate(const Design& d, int changed) {
+  const bool usable = changed >= 0 && last_ && last_->design.reference == d.reference &&
+                      last_->design.subsystems.size() == d.subsystems.size() &&
+                      changed < static_cast<int>(d.subsystems.size());
+  if (!usable) {
+    last_.reset();
+    return evaluate(d);
+  }
+  validateDesign(d);
+  auto out = std::make_shared<CableResult>();
+  out->revision = ++revision_;
+  out->design = d;
+  out->subjectIds = last_->subjectIds;
+  out->heights = last_->heights;
+  out->subsystems = last_->subsystems;
+  out->subsystems[static_cast<std::size_t>(changed)] = compute(d, changed);
+  last_ = out;
+  return out;
+}
+
+}  // namespace exo
