@@ -28,16 +28,20 @@ namespace {
 void initCurve(CurveSet& c, int n) { c.perSubject.resize(kCycleSamples, n); }
 
 void finishCurve(CurveSet& c) {
-  const auto n = c.perSubject.cols();
-  c.mean = c.perSubject.rowwise().mean();
-  if (n < 2) {
-    c.sd.setZero();
-    return;
+  const int n = static_cast<int>(c.perSubject.cols());
+  const double* x = c.perSubject.data();  // column-major: subject s, sample i at s·101 + i
+  for (int i = 0; i < kCycleSamples; ++i) {
+    double sum = 0;
+    for (int s = 0; s < n; ++s) sum += x[s * kCycleSamples + i];
+    const double m = sum / n;
+    double ss = 0;
+    for (int s = 0; s < n; ++s) {
+      const double d = x[s * kCycleSamples + i] - m;
+      ss += d * d;
+    }
+    c.mean[i] = m;
+    c.sd[i] = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
   }
-  c.sd = ((c.perSubject.colwise() - c.mean).array().square().rowwise().sum() /
-          static_cast<double>(n - 1))
-             .sqrt()
-             .matrix();
 }
 
 template <class Pred>
@@ -136,7 +140,7 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
     {
       const double* sx = col(r->cableMoment[static_cast<std::size_t>(j)][0]);
       const double* sy = col(r->cableMoment[static_cast<std::size_t>(j)][1]);
-      for (int i = 0; i < kCycleSamples; ++i) peakSide = std::max(peakSide, std::hypot(sx[i], sy[i]));
+      for (int i = 0; i < kCycleSamples; ++i) peakSide = std::max(peakSide, std::sqrt(sx[i] * sx[i] + sy[i] * sy[i]));
     }
     int idleCount = 0;
     for (int i = 0; i < kCycleSamples; ++i) {
