@@ -86,6 +86,12 @@ struct CableSubjectInput {
   /// stride.contralateralContact, else 50 % of the window (a note says so).
   double otherContactTime = std::numeric_limits<double>::quiet_NaN();
   FlexionMoments moments;        ///< per kinematic frame; empty vectors = zero moment (noted)
+  /// Alternative per side/joint: the moment already sampled on the window's kCycleSamples
+  /// instants (N·m), e.g. a leg's own stride curve phase-shifted onto the window. A non-empty
+  /// entry here takes precedence over `moments`.
+  FlexionMoments cycleMoments;
+  /// Where the moments came from, per side (for the result notes), e.g. "plate stride 2".
+  std::array<std::string, 2> momentSource;
   double smoothingCutoff = 10;   ///< Hz, cut-off of the cached smoothed moments
 };
 

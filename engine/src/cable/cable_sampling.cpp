@@ -183,24 +183,38 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
       CycleSamples& out = leg.moment[static_cast<std::size_t>(j)];
       const std::string field = std::string(sideName(side)) + " " +
                                 jointName(static_cast<Joint>(j)) + " moment";
-      if (m.size() == 0) {
+      const Eigen::VectorXd& mc =
+          in.cycleMoments[static_cast<std::size_t>(side)][static_cast<std::size_t>(j)];
+      if (mc.size() != 0) {
+        if (mc.size() != kCycleSamples)
+          fail(id, field, -1, "cycle moments need " + std::to_string(kCycleSamples) + " values");
+        for (int i = 0; i < kCycleSamples; ++i) {
+          if (!std::isfinite(mc[i])) fail(id, field, i, "moment is not finite");
+          out[i] = mc[i];
+        }
+      } else if (m.size() == 0) {
         out.setZero();
         leg.momentSmoothed[static_cast<std::size_t>(j)].setZero();
         s.notes.push_back(field + " not given: zero");
         continue;
-      }
-      if (m.size() != k.frameCount) fail(id, field, -1, "one value per kinematic frame expected");
-      for (int i = 0; i < kCycleSamples; ++i) {
-        const FramePos p = locate(k, t0 + s.duration * i / (kCycleSamples - 1), id, "stride");
-        const double v = (1 - p.a) * m[p.i0] + p.a * m[p.i1];
-        if (!std::isfinite(v)) fail(id, field, p.i0, "moment is not finite");
-        out[i] = v;
+      } else {
+        if (m.size() != k.frameCount)
+          fail(id, field, -1, "one value per kinematic frame expected");
+        for (int i = 0; i < kCycleSamples; ++i) {
+          const FramePos p = locate(k, t0 + s.duration * i / (kCycleSamples - 1), id, "stride");
+          const double v = (1 - p.a) * m[p.i0] + p.a * m[p.i1];
+          if (!std::isfinite(v)) fail(id, field, p.i0, "moment is not finite");
+          out[i] = v;
+        }
       }
       leg.smoothedCutoff = in.smoothingCutoff;
       leg.momentSmoothed[static_cast<std::size_t>(j)] =
           lowPassCycle(out, (kCycleSamples - 1) / s.duration, in.smoothingCutoff);
     }
     leg.smoothedCutoff = in.smoothingCutoff;
+    if (!in.momentSource[static_cast<std::size_t>(side)].empty())
+      s.notes.push_back(std::string(sideName(side)) + " moments: " +
+                        in.momentSource[static_cast<std::size_t>(side)]);
   }
   return s;
 }
