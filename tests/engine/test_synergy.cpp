@@ -1,5 +1,6 @@
 // PCA, reconstruction, pulley radii, cascade and exports on synthetic and analytic data.
 #include "exo/error.hpp"
+#include "exo/kinematics.hpp"
 #include "exo/pulley.hpp"
 #include "exo/synergy.hpp"
 
@@ -435,6 +436,50 @@ TEST(Export, TablesAndProfileRoundTrip) {
   EXPECT_THROW(exo::writePulleyTableCsv((dir / "missing" / "x.csv").string(), d),
                exo::InputError);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(AngleInput, SamplesBothLegsOnTheWindowInstants) {
+  // Angles linear in time (exact under linear interpolation) plus a per-DOF offset.
+  exo::Kinematics k;
+  k.rate = 100;
+  k.startTime = 0.5;
+  k.frameCount = 300;
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < 3; ++j) {
+      exo::Track a(300, 3);
+      for (int f = 0; f < 300; ++f)
+        a.row(f) << 0.1 * (side * 3 + j + 1) * (k.timeOf(f) - 0.5) + j, 0.0, 0.0;
+      k.jointAngles[side][j] = a;
+    }
+  for (int s = 0; s < exo::kSegmentCount; ++s) {
+    k.segmentAngles[s].resize(300);
+    for (int f = 0; f < 300; ++f) k.segmentAngles[s](f) = std::sin(2.0 * k.timeOf(f) + s);
+  }
+  std::vector<exo::SynergySubjectKinematics> subs = {{"27", 1.6, &k, 0.8, 1.9},
+                                                     {"28", 1.7, &k, 1.0, 2.1}};
+  const auto in = exo::angleSynergyInput(subs, exo::SynergyVariables::JointAngles);
+  ASSERT_EQ(in.Q.rows(), 202);
+  EXPECT_EQ(in.dofs[4].name, "knee L");
+  for (int i = 0; i < 101; i += 25) {
+    const double t = 1.0 + 1.1 * i / 100.0;
+    EXPECT_NEAR(in.Q(101 + i, 4), 0.1 * 5 * (t - 0.5) + 1, 1e-12);
+  }
+  EXPECT_NEAR(in.strideDurations[0], 1.1, 1e-15);
+  const auto seg = exo::angleSynergyInput(subs, exo::SynergyVariables::SegmentAngles);
+  EXPECT_EQ(seg.dofs[5].name, "foot L");
+  // foot L = SegmentId::LFoot = 6; sin is interpolated linearly: error O(h²).
+  EXPECT_NEAR(seg.Q(50, 5), std::sin(2.0 * 1.35 + 6), 1e-4);
+  subs[1].windowEnd = 3.6;  // leaves the trial (last frame at 3.49 s)
+  try {
+    exo::angleSynergyInput(subs, exo::SynergyVariables::JointAngles);
+    FAIL() << "no error";
+  } catch (const exo::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("subject 28"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -153,6 +153,36 @@ private:
 /// Convenience: a fresh analysis.
 SynergyResult analyzeSynergies(const SynergyInput& input, const SynergyOptions& options);
 
+// ---- Building the input from the other stages ------------------------------------------
+
+struct Kinematics;
+struct CableResult;
+struct CablePopulation;
+
+/// One subject's kinematics and the analysed window for angle synergies.
+struct SynergySubjectKinematics {
+  std::string id;
+  double height = 0;                        ///< m (kept for the pulley stage; angles are not
+                                            ///< normalized)
+  const Kinematics* kinematics = nullptr;   ///< not owned; must outlive the call
+  double windowStart = 0;                   ///< s, normally the right initial contact
+  double windowEnd = 0;                     ///< s, the next right initial contact
+};
+
+/// Joint flexion angles (Z of the Z-X-Y Cardan sequence: hip, knee, ankle × right, left) or
+/// segment elevation angles (thigh, shank, foot × right, left), rad, sampled at kCycleSamples
+/// instants of each subject's window (both legs at the same instants, linear interpolation
+/// between frames). Throws InputError naming the subject when the window leaves the trial or a
+/// sampled angle is not finite.
+SynergyInput angleSynergyInput(const std::vector<SynergySubjectKinematics>& subjects,
+                               SynergyVariables which);
+
+/// The six cable extensions Δl/H (hip, knee, ankle × right, left; each referenced to its own
+/// leg's initial contact as the design says) and tensions of a cable result, one block of
+/// kCycleSamples rows per subject. Stride durations come from `population` when given.
+/// Throws InputError naming the missing subsystem when a joint × leg cable is absent/disabled.
+SynergyInput cableSynergyInput(const CableResult& cables, const CablePopulation* population);
+
 /// Fixed-width text table of cumulative VAF (%) per n*: pooled, then per-subject mean ± SD.
 std::string formatVafTable(const SynergyResult& result);
 
