@@ -23,9 +23,10 @@ TEST(DataPaths, EnvironmentVariableComesFirst) {
 
 TEST(DataPaths, InstallPrefixBeforeCheckout) {
   ::unsetenv("EXO_DATA_DIR");
-  const auto path = exo::dataSearchPath("/nonexistent/bin/exosuit");
-  ASSERT_GE(path.size(), 2u);
-  EXPECT_NE(path.front().find("share/exosuit-workbench/data"), std::string::npos);
+  const auto path = exo::dataSearchPath("/opt/exo/bin/exosuit");
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path[0], "/opt/exo/share/exosuit-workbench/data");
+  EXPECT_NE(path[1].find("share/exosuit-workbench/data"), std::string::npos);
 }
 
 TEST(DataPaths, FindsCheckoutBesideExecutable) {

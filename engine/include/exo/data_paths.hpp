@@ -4,7 +4,8 @@
 ///
 /// Data search order (first existing folder wins), documented in the README:
 ///   1. the `EXO_DATA_DIR` environment variable;
-///   2. the install prefix's data folder (`<prefix>/share/exosuit-workbench/data`);
+///   2. the install prefix's data folder (`<prefix>/share/exosuit-workbench/data`), the prefix
+///      being the executable's `..` (relocatable) and then the configured CMAKE_INSTALL_PREFIX;
 ///   3. `../shared/data` relative to the current working directory, then relative to the
 ///      executable's folder and its parents (a source checkout with `shared/` beside it).
 /// Thread contract: pure functions, safe from any thread.

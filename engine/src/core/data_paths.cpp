@@ -9,8 +9,14 @@ namespace fs = std::filesystem;
 std::vector<std::string> dataSearchPath(const std::string& executablePath) {
   std::vector<std::string> out;
   if (const char* env = std::getenv("EXO_DATA_DIR"); env && *env) out.emplace_back(env);
-  out.emplace_back(std::string(EXO_INSTALL_DATADIR) + "/data");
   std::error_code ec;
+  if (!executablePath.empty()) {
+    // Relocatable install: <prefix>/bin/<exe> next to <prefix>/share/exosuit-workbench/data.
+    const fs::path bin = fs::absolute(fs::path(executablePath), ec).parent_path();
+    if (!ec)
+      out.push_back((bin / ".." / "share" / "exosuit-workbench" / "data").lexically_normal().string());
+  }
+  out.emplace_back(std::string(EXO_INSTALL_DATADIR) + "/data");
   const fs::path cwd = fs::current_path(ec);
   if (!ec) out.push_back((cwd / ".." / "shared" / "data").lexically_normal().string());
   if (!executablePath.empty()) {
