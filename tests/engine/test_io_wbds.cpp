@@ -129,22 +129,50 @@ TEST(WbdsTrial, ManifestNumbersSubject27) {
   EXPECT_NEAR(t.plates[3].cop(0, 2), -0.203, 1e-12);
 }
 
-TEST(WbdsTrial, ManifestLoadedIntervalsOtherSubjects) {
-  // MANIFEST.md "Loaded force plates" table, first and last loaded frames of clean stances.
-  struct Row {
-    int subject, plate, first, last;
-  };
-  const Row rows[] = {{28, 1, 304, 470}, {28, 3, 167, 332}, {29, 2, 487, 676}, {33, 4, 39, 236},
-                      {34, 3, 257, 474}, {37, 2, 177, 280}, {37, 4, 6, 79},   {42, 4, 10, 333},
-                      {41, 2, 477, 654}, {35, 3, 170, 267}};
-  for (const Row& r : rows) {
-    SCOPED_TRACE("subject " + std::to_string(r.subject) + " plate " + std::to_string(r.plate));
-    const exo::Trial t = exo::readWbdsTrial(mkr(r.subject), grf(r.subject));
-    const auto iv = loaded(t.plates[static_cast<std::size_t>(r.plate - 1)]);
-    bool found = false;
-    for (const auto& i : iv) found = found || (i.first == r.first && i.last == r.last);
-    EXPECT_TRUE(found);
+TEST(WbdsTrial, EveryLoadedIntervalOfTheManifest) {
+  // MANIFEST.md "Loaded force plates" table: for each trial and plate, the grf frame intervals
+  // with Fy > 20 N ("a-b (max N N); ..." or "never"), parsed from the file here.
+  std::ifstream in(kWbds + "MANIFEST.md");
+  std::string line;
+  int trials = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("| WBDS", 0) != 0 || line.find("grf.txt") == std::string::npos ||
+        line.find("(max") == std::string::npos)
+      continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, '|')) cells.push_back(c);
+    // cells: "", file, p1..p5, comment
+    ASSERT_GE(cells.size(), 7u);
+    const int subject = std::atoi(cells[1].substr(cells[1].find("WBDS") + 4, 2).c_str());
+    SCOPED_TRACE("subject " + std::to_string(subject));
+    const exo::Trial t = exo::readWbdsTrial(mkr(subject), grf(subject));
+    for (int p = 0; p < 5; ++p) {
+      std::vector<std::pair<Interval, double>> want;
+      const std::string& cell = cells[static_cast<std::size_t>(2 + p)];
+      for (std::size_t pos = 0; (pos = cell.find_first_of("0123456789", pos)) != std::string::npos;) {
+        char* end = nullptr;
+        const long a = std::strtol(cell.c_str() + pos, &end, 10);
+        const long b = std::strtol(end + 1, &end, 10);
+        const std::size_t m = cell.find("max ", static_cast<std::size_t>(end - cell.c_str()));
+        const double peak = std::strtod(cell.c_str() + m + 4, &end);
+        want.push_back({{static_cast<int>(a), static_cast<int>(b)}, peak});
+        pos = static_cast<std::size_t>(end - cell.c_str());
+      }
+      const exo::ForcePlate& pl = t.plates[static_cast<std::size_t>(p)];
+      const auto got = loaded(pl);
+      ASSERT_EQ(got.size(), want.size()) << "plate " << p + 1 << ": " << cell;
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].first, want[i].first.first) << "plate " << p + 1;
+        EXPECT_EQ(got[i].last, want[i].first.last) << "plate " << p + 1;
+        const double peak = pl.force.col(1).segment(got[i].first - 1, got[i].last - got[i].first + 1).maxCoeff();
+        EXPECT_NEAR(peak, want[i].second, 0.5) << "plate " << p + 1;
+      }
+    }
+    ++trials;
   }
+  EXPECT_EQ(trials, 10);
 }
 
 TEST(WbdsTrial, LoadedCopInsideThePlateAndForceUpward) {
