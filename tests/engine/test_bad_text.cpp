@@ -334,6 +334,17 @@ TEST_F(BadText, MotXmlCsv) {
   expectError(csv(p), p, 4, "A_Y", "absurd coordinate");
 }
 
+TEST_F(BadText, WinterTable) {
+  auto win = [](const std::string& q) { return [q] { exo::readWinterTable(q); }; };
+  const std::string real = kData + "bmclab/WinterTableA1.txt";
+  std::string p = write("cut_winter.txt", headLines(real, 40, 20));
+  expectError(win(p), p, 41, "RIGHT HIP X", "ragged row");  // "39 0.543 123.28 106." survives
+  p = write("units_winter.txt", "'FRAME' 'TIME' 'A'\n'N' 'S' 'X' 'Z'\n1 0 1 2\n");
+  expectError(win(p), p, 2, "A", "X Y");
+  p = write("cell_winter.txt", "'FRAME' 'TIME' 'A'\n'N' 'S' 'X' 'Y'\n1 0 1 2\n2 0.01 1 y\n");
+  expectError(win(p), p, 4, "A Y", "not a number");
+}
+
 TEST_F(BadText, DispatcherNamesTheFile) {
   const std::string p = write("mystery.xyz", "what is this\n");
   try {

@@ -80,7 +80,7 @@ TEST(Dispatch, DetectFormatOfEveryTextFile) {
       {"bmclab/walk2.forces", "forces"},                {"opensim-rajagopal/grf_walk.mot", "mot"},
       {"opensim-rajagopal/grf_walk.xml", "external-loads-xml"},
       {"opensim-rajagopal/static_walk_1.trc", "trc"},   {"c3d/kt_BTS.c3d", "c3d"},
-      {"bmclab/Gait.c3d", "c3d"}};
+      {"bmclab/Gait.c3d", "c3d"},                       {"bmclab/WinterTableA1.txt", "winter-2d"}};
   for (const auto& [f, kind] : files) EXPECT_EQ(exo::detectFormat(kData + f), kind) << f;
   EXPECT_EQ(exo::detectFormat(kTest + "csv/analytic_trial.csv"), "csv-trial");
   EXPECT_EQ(exo::detectFormat(kTest + "csv/population.csv"), "subjects-csv");
@@ -136,7 +136,8 @@ TEST(Dispatch, ClearErrors) {
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
     }
   };
-  expectError({kData + "bmclab/WinterTableA1.txt"}, kData + "bmclab/WinterTableA1.txt", "unknown file format");
+  expectError({kData + "bmclab/c3d_missing.txt"}, kData + "bmclab/c3d_missing.txt", "cannot open");
+  expectError({kData + "c3d/c3d_headers.txt"}, kData + "c3d/c3d_headers.txt", "unknown file format");
   expectError({kData + "wbds/subjects.csv"}, kData + "wbds/subjects.csv", "no trial file");
   expectError({kData + "wbds/WBDS27walkO01Cmkr.txt", kData + "bmclab/walk1.trc"}, kData + "bmclab/walk1.trc",
               "different trial formats");
@@ -146,4 +147,18 @@ TEST(Dispatch, ClearErrors) {
   expectError({}, "", "no input file");
   expectError({kData + "bmclab/Gait.c3d", kData + "wbds/subjects.csv"}, kData + "wbds/subjects.csv",
               "takes no other file");
+}
+
+TEST(Winter, TableA1) {
+  // Independent numbers: 106 data rows (frames 1..106), 8 markers, TIME 0..1.501 s, cm.
+  const exo::Trial t = exo::loadTrial({kData + "bmclab/WinterTableA1.txt"});
+  EXPECT_EQ(t.format, "WINTER-2D");
+  EXPECT_EQ(t.frameCount, 106);
+  ASSERT_EQ(t.markers.size(), 8u);
+  EXPECT_EQ(t.markers[0].label, "RIB CAGE");
+  EXPECT_EQ(t.markers[7].label, "RIGHT TOE");
+  EXPECT_NEAR(t.markerRate, 105 / 1.501, 0.005 * 70);
+  EXPECT_DOUBLE_EQ(t.markers[1].xyz(0, 0), 0.4494);  // RIGHT HIP X of frame 1 (44.94 cm)
+  EXPECT_DOUBLE_EQ(t.markers[7].xyz(105, 1), 0.0452);  // RIGHT TOE Y of frame 106 (4.52 cm)
+  EXPECT_DOUBLE_EQ(t.markers[3].xyz(50, 2), 0.0);
 }

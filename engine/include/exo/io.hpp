@@ -79,17 +79,22 @@ void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<External
 /// marker rate. Already in the ISB frame; no axes are changed.
 Trial readCsvTrial(const std::string& path);
 
+/// Winter's Table A.1 raw 2D stride coordinates (BMClab WinterTableA1.txt): quoted header
+/// 'FRAME' 'TIME' '<marker>'..., a quoted unit line ('N' 'S' 'X' 'Y' ...), whitespace-separated
+/// rows; coordinates in cm (→ m), X forward, Y up; Z = 0. Rate from the TIME column.
+Trial readWinterTable(const std::string& path);
+
 /// Opens a trial from one or more files, by extension and content:
 /// - WBDS `*mkr.txt` (the `*grf.txt` beside it is found automatically when not given),
 /// - `.trc` (+ `.forces`, or GRF `.mot` with its ExternalLoads `.xml`, given or found beside it
 ///   with the same stem),
-/// - `.c3d`, `.csv` (project layout).
+/// - `.c3d`, `.csv` (project layout), Winter's Table A.1 2D coordinates (.txt).
 /// Throws InputError for an unknown or inconsistent combination.
 Trial loadTrial(const std::vector<std::string>& files);
 
 /// What loadTrial would do with a single file, by extension and first bytes: "WBDS-mkr",
 /// "WBDS-grf", "WBDS-curves", "subjects-csv", "trc", "forces", "mot", "external-loads-xml",
-/// "c3d", "csv-trial", or "" when unknown. Does not throw for unknown content (only for an
+/// "c3d", "csv-trial", "winter-2d", or "" when unknown. Does not throw for unknown content (only for an
 /// unreadable file).
 std::string detectFormat(const std::string& path);
 

@@ -63,6 +63,7 @@ std::string detectFormat(const std::string& path) {
         return "WBDS-curves";
       if (l.find("X\t") != std::string::npos) return "WBDS-mkr";
     }
+    if (io::startsWith(l, "'FRAME'")) return "winter-2d";
     if (h.find("endheader") != std::string::npos) return "mot";
     return "";
   }
@@ -102,10 +103,11 @@ Trial loadTrial(const std::vector<std::string>& files) {
   };
   const auto c3d = take("c3d"), mkr = take("WBDS-mkr"), grf = take("WBDS-grf"), trc = take("trc"),
              forces = take("forces"), mot = take("mot"), xml = take("external-loads-xml"),
-             csv = take("csv-trial"), curves = take("WBDS-curves"), subjects = take("subjects-csv");
-  for (auto* v : {&c3d, &mkr, &grf, &trc, &forces, &mot, &xml, &csv}) tooMany(*v, "such");
+             csv = take("csv-trial"), winter = take("winter-2d"), curves = take("WBDS-curves"), subjects = take("subjects-csv");
+  for (auto* v : {&c3d, &mkr, &grf, &trc, &forces, &mot, &xml, &csv, &winter}) tooMany(*v, "such");
   const int primaries = static_cast<int>(!c3d.empty()) + static_cast<int>(!mkr.empty() || !grf.empty()) +
-                        static_cast<int>(!trc.empty()) + static_cast<int>(!csv.empty());
+                        static_cast<int>(!trc.empty()) + static_cast<int>(!csv.empty()) +
+                        static_cast<int>(!winter.empty());
   if (primaries > 1)
     throw InputError({files[1], -1, -1, -1, ""}, "files of different trial formats given together");
 
@@ -171,6 +173,9 @@ Trial loadTrial(const std::vector<std::string>& files) {
     if (!forces.empty() || !mot.empty() || !xml.empty())
       throw InputError({files[1], -1, -1, -1, ""}, "a .csv trial takes no other trial file");
     t = readCsvTrial(csv[0]);
+  } else if (!winter.empty()) {
+    if (files.size() > 1) throw InputError({files[1], -1, -1, -1, ""}, "a Winter table takes no other file");
+    t = readWinterTable(winter[0]);
   } else {
     throw InputError({files[0], -1, -1, -1, ""},
                      "no trial file among the inputs (a marker file: WBDS *mkr.txt, .trc, .c3d or .csv)");
