@@ -283,19 +283,14 @@ TEST(C3dBad, DataStartInsideHeaderOrBeyondFile) {
   expectError("data_far.c3d", b, "header word 9", 16, raw);
 }
 
-/// Every truncation length and a deterministic set of random byte corruptions: the reader either
-/// succeeds or throws InputError — never anything else, never a crash (checked under ASan).
+/// Truncations and a deterministic set of random byte corruptions, in every processor format and
+/// storage: the reader either succeeds or throws InputError — never anything else, never a crash
+/// (checked under ASan + UBSan).
 TEST(C3dBad, TruncationsAndCorruptionsNeverCrash) {
-  const Bytes good = baseSpec().build();
   int errors = 0, ok = 0;
-  const std::string path = (c3dtest::tempDir() / "fuzz.c3d").string();
   auto attempt = [&](const Bytes& b) {
-    {
-      std::ofstream o(path, std::ios::binary | std::ios::trunc);
-      o.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
-    }
     try {
-      (void)exo::readC3d(path);
+      (void)exo::c3dToTrial(exo::parseC3d(b, "fuzz.c3d"));
       ++ok;
     } catch (const exo::InputError& e) {
       ++errors;
@@ -303,20 +298,33 @@ TEST(C3dBad, TruncationsAndCorruptionsNeverCrash) {
       EXPECT_FALSE(e.where().field.empty()) << e.what();
     }
   };
-  for (std::size_t n = 0; n < good.size(); n += 13) attempt(Bytes(good.begin(), good.begin() + long(n)));
   std::mt19937 rng(12345);
-  for (int i = 0; i < 400; ++i) {
-    Bytes b = good;
-    const int flips = 1 + int(rng() % 4);
-    for (int k = 0; k < flips; ++k) {
-      // Mostly the header and parameter section, where the structure lives.
-      const std::size_t at = rng() % 2 ? rng() % 1536 : rng() % b.size();
-      b[at] = static_cast<std::uint8_t>(rng());
+  for (const exo::C3dProcessor proc :
+       {exo::C3dProcessor::Intel, exo::C3dProcessor::Dec, exo::C3dProcessor::Mips}) {
+    for (const bool fl : {false, true}) {
+      Spec s = baseSpec();
+      s.proc = proc;
+      s.floatStorage = fl;
+      s.setFloat("POINT", "SCALE", fl ? -s.scale : s.scale);
+      const Bytes good = s.build();
+      EXPECT_NO_THROW((void)exo::readC3d(c3dtest::writeFile("fuzz_base.c3d", good)));
+      for (std::size_t n = 0; n < good.size(); n += 29)
+        attempt(Bytes(good.begin(), good.begin() + long(n)));
+      for (int i = 0; i < 150; ++i) {
+        Bytes b = good;
+        const int flips = 1 + int(rng() % 4);
+        for (int k = 0; k < flips; ++k) {
+          // Mostly the header and parameter section, where the structure lives.
+          const std::size_t at = rng() % 2 ? rng() % std::min<std::size_t>(1536, b.size())
+                                           : rng() % b.size();
+          b[at] = static_cast<std::uint8_t>(rng());
+        }
+        attempt(b);
+      }
     }
-    attempt(b);
   }
-  EXPECT_GT(errors, 100);
-  EXPECT_GT(ok, 10);
+  EXPECT_GT(errors, 300);
+  EXPECT_GT(ok, 50);
   std::printf("corruption corpus: %d rejected with InputError, %d accepted\n", errors, ok);
 }
 

@@ -295,7 +295,8 @@ std::vector<RawParam> parseParameters(const ByteView& v, std::uint64_t start, st
 
 /// Count-type int16 parameter value: negative values stored by writers for counts above 32767.
 int countValue(double x) {
-  int i = static_cast<int>(x);
+  if (!(x >= -32768.0 && x <= 1.0e9)) return -1;  // not a count (non-finite or absurd float)
+  const int i = static_cast<int>(x);
   return i < 0 ? i + 65536 : i;
 }
 

@@ -54,6 +54,13 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// Integer value of a parameter element; INT_MIN for non-finite or out-of-range values (a float
+/// parameter may hold anything; converting those to int directly would be undefined).
+int toInt(double x) {
+  if (!(x >= -2.0e9 && x <= 2.0e9)) return std::numeric_limits<int>::min();
+  return static_cast<int>(x);
+}
+
 [[noreturn]] void fail(const C3dFile& f, std::int64_t off, const std::string& field,
                        const std::string& problem) {
   ErrorLocation loc;
@@ -148,14 +155,16 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
   std::vector<LabPlate> out;
   const C3dParameter* usedP = f.param("FORCE_PLATFORM", "USED");
   if (!usedP || usedP->size() == 0) return out;
-  const int used = static_cast<int>(usedP->number(0));
+  const int used = toInt(usedP->number(0));
   if (used < 0 || used > 255)
     fail(f, usedP->dataOffset, "FORCE_PLATFORM:USED",
          "FORCE_PLATFORM:USED = " + std::to_string(used) + " is not a plate count");
   if (used == 0) return out;
-  if (f.analogChannels == 0)
-    fail(f, usedP->dataOffset, "FORCE_PLATFORM:USED",
-         std::to_string(used) + " force plates stated but the file has no analog channels");
+  if (f.analogChannels == 0) {
+    warn.push_back("FORCE_PLATFORM:USED = " + std::to_string(used) +
+                   " but the file has no analog channels; no plates imported");
+    return out;
+  }
   auto req = [&](const char* name) -> const C3dParameter& {
     const C3dParameter* p = f.param("FORCE_PLATFORM", name);
     if (!p)
@@ -190,7 +199,7 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
   const Eigen::Index rows = f.analog.rows();
   for (int i = 0; i < used; ++i) {
     LabPlate lp;
-    lp.type = static_cast<int>(typeP.number(static_cast<std::size_t>(i)));
+    lp.type = toInt(typeP.number(static_cast<std::size_t>(i)));
     const std::string tag = "plate " + std::to_string(i + 1);
     if (lp.type < 1 || lp.type > 4)
       fail(f, typeP.elementOffset(static_cast<std::size_t>(i)), "FORCE_PLATFORM:TYPE",
@@ -203,7 +212,7 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
     std::array<int, 8> ch{};
     for (int k = 0; k < nIn; ++k) {
       const std::size_t idx = static_cast<std::size_t>(i * chPer + k);
-      const int c = static_cast<int>(chanP.number(idx));
+      const int c = toInt(chanP.number(idx));
       if (c < 1 || c > f.analogChannels)
         fail(f, chanP.elementOffset(idx), "FORCE_PLATFORM:CHANNEL",
              tag + ": analog channel " + std::to_string(c) + " out of range 1.." +
@@ -317,7 +326,7 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
     // Baseline (FORCE_PLATFORM:ZERO = first, last frame of the unloaded period; 0 0 = none).
     std::array<double, 8> base{};
     if (zeroP && zeroP->size() >= 2) {
-      const int z0 = static_cast<int>(zeroP->number(0)), z1 = static_cast<int>(zeroP->number(1));
+      const int z0 = toInt(zeroP->number(0)), z1 = toInt(zeroP->number(1));
       if (z0 >= 1 && z1 >= z0) {
         const int zEnd = std::min(z1, f.frameCount);
         if (z0 > zEnd) {
@@ -674,13 +683,13 @@ Trial c3dToTrial(const C3dFile& f) {
   };
   int skipped = 0;
   const C3dParameter* evUsed = f.param("EVENT", "USED");
-  const int nEv = evUsed && evUsed->size() ? static_cast<int>(evUsed->number(0)) : 0;
+  const int nEv = evUsed && evUsed->size() ? toInt(evUsed->number(0)) : 0;
   if (nEv > 0) {
     const std::vector<std::string> ctx = f.strings("EVENT", "CONTEXTS");
     const std::vector<std::string> lab = f.strings("EVENT", "LABELS");
     const C3dParameter* times = f.param("EVENT", "TIMES");
     const std::vector<double> tv = f.numbers("EVENT", "TIMES");
-    if (!times || tv.size() < static_cast<std::size_t>(2 * nEv))
+    if (!times || tv.size() < 2 * static_cast<std::size_t>(nEv))
       fail(f, times ? times->dataOffset : evUsed->dataOffset, "EVENT:TIMES",
            std::to_string(tv.size()) + " time values for " + std::to_string(nEv) +
                " events (2 per event: minutes, seconds)");
