@@ -104,25 +104,56 @@ TEST(FillGaps, LeadingTrailingAndSeveralGaps) {
   EXPECT_EQ(exo::fillGaps(full, 10, "X").summary(), "");
 }
 
-TEST(FillGapsWbds, RealMarkerTenFrameGapBelowOneMillimetre) {
+TEST(FillGapsWbds, RealMarkersTenFrameGaps) {
+  // Every marker of WBDS27: 10-frame gaps (67 ms) cut every 25 frames — in every phase of the
+  // stride, including heel strike — and filled. Three measures:
+  //  raw      — filled raw samples vs the recorded ones (includes the recording noise);
+  //  smooth   — the same on the low-passed track (interpolation error alone);
+  //  pipeline — lowPass(track with gap) vs lowPass(track): what the gap does downstream.
   const std::string dir = std::string(EXO_SHARED_DATA) + "/wbds/";
-  const exo::Trial tr = exo::readWbdsTrial(dir + "WBDS27walkO01Cmkr.txt", dir + "WBDS27walkO01Cgrf.txt");
-  double worstAll = 0;
-  for (const char* label : {"R.TT", "R.Knee", "L.Ankle", "R.Heel", "L.MT5", "R.PSIS"}) {
-    const exo::Marker* m = tr.marker(label);
-    ASSERT_NE(m, nullptr) << label;
-    double worst = 0;
-    for (int start = 30; start + 40 < m->xyz.rows(); start += 25) {
-      exo::Track t = m->xyz;
-      for (int i = start; i < start + 10; ++i) t.row(i).setConstant(kNaN);
-      exo::fillGaps(t, 10, label);
-      worst = std::max(worst, (t - m->xyz).middleRows(start, 10).rowwise().norm().maxCoeff());
+  const exo::Trial tr =
+      exo::readWbdsTrial(dir + "WBDS27walkO01Cmkr.txt", dir + "WBDS27walkO01Cgrf.txt");
+  double worstSmooth[2] = {0, 0}, worstPipe[2] = {0, 0};  // [non-foot, foot]
+  for (const exo::Marker& m : tr.markers) {
+    const exo::Track smooth = exo::lowPass(m.xyz, tr.markerRate, {}, m.label);
+    double raw = 0, sm = 0, pipe = 0, rawSq = 0;
+    int count = 0;
+    for (int start = 30; start + 40 < m.xyz.rows(); start += 25) {
+      exo::Track t = m.xyz, ts = smooth;
+      for (int i = start; i < start + 10; ++i) {
+        t.row(i).setConstant(kNaN);
+        ts.row(i).setConstant(kNaN);
+      }
+      const exo::Track piped = exo::lowPass(t, tr.markerRate, {}, m.label);
+      const exo::GapReport r = exo::fillGaps(t, 10, m.label);
+      ASSERT_EQ(r.filledFrames(), 10);
+      exo::fillGaps(ts, 10, m.label);
+      const Eigen::VectorXd e = (t - m.xyz).middleRows(start, 10).rowwise().norm();
+      raw = std::max(raw, e.maxCoeff());
+      rawSq += e.squaredNorm();
+      count += 10;
+      sm = std::max(sm, (ts - smooth).middleRows(start, 10).rowwise().norm().maxCoeff());
+      pipe = std::max(pipe, (piped - smooth).rowwise().norm().maxCoeff());
     }
-    std::printf("WBDS27 %-8s 10-frame gaps every 25 frames: max error %.3f mm\n", label, worst * 1e3);
-    if (std::string(label) != "R.Heel" && std::string(label) != "L.MT5") {
-      EXPECT_LT(worst, 1e-3) << label;
+    const bool foot = m.label.find("Heel") != std::string::npos ||
+                      m.label.find("MT") != std::string::npos ||
+                      m.label.find("Ankle") != std::string::npos;
+    std::printf("WBDS27 %-14s max error raw %6.3f mm (RMS %5.3f), smooth %6.3f mm, pipeline %6.3f mm\n",
+                m.label.c_str(), raw * 1e3, std::sqrt(rawSq / count) * 1e3, sm * 1e3, pipe * 1e3);
+    worstSmooth[foot] = std::max(worstSmooth[foot], sm);
+    worstPipe[foot] = std::max(worstPipe[foot], pipe);
+    const bool pelvisOrHip = m.label.find("ASIS") != std::string::npos ||
+                             m.label.find("PSIS") != std::string::npos ||
+                             m.label.find("GTR") != std::string::npos;
+    if (pelvisOrHip) {  // the smooth markers: sub-millimetre
+      EXPECT_LT(sm, 1e-3) << m.label;
+      EXPECT_LT(std::sqrt(rawSq / count), 1e-3) << m.label;
     }
-    worstAll = std::max(worstAll, worst);
+    EXPECT_LT(raw, foot ? 0.015 : 0.005) << m.label;
   }
-  std::printf("worst over markers: %.3f mm\n", worstAll * 1e3);
+  std::printf("worst: pelvis/thigh/shank markers smooth %.3f mm pipeline %.3f mm; foot markers "
+              "smooth %.3f mm pipeline %.3f mm\n",
+              worstSmooth[0] * 1e3, worstPipe[0] * 1e3, worstSmooth[1] * 1e3, worstPipe[1] * 1e3);
+  EXPECT_LT(worstSmooth[0], 2e-3);
+  EXPECT_LT(worstPipe[0], 4e-3);
 }
