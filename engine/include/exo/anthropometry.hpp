@@ -55,9 +55,9 @@ inline constexpr double kShankPerHeight = 0.246;
 inline constexpr double kFootPerHeight = 0.152;
 /// Pelvis width (inter-ASIS, marker to marker) and depth (mid-ASIS to mid-PSIS) per height,
 /// used when there are no pelvis markers (angle-driven skeleton). Mean of the ten WBDS older
-/// adults' raw trials (0.164 H and 0.104 H; see docs/body.md), rounded.
-inline constexpr double kPelvisWidthPerHeight = 0.16;
-inline constexpr double kPelvisDepthPerHeight = 0.10;
+/// adults' raw trials (0.1621 H and 0.1159 H, marker to marker; test_body_wbds.cpp).
+inline constexpr double kPelvisWidthPerHeight = 0.162;
+inline constexpr double kPelvisDepthPerHeight = 0.116;
 /// Pelvis segment length for its inertia (de Leva's MIDA–MIDH "pelvis/lower trunk"): mean
 /// segment length in de Leva Table 1, 145.7 mm of 1741 mm stature (M), 181.5 of 1735 (F).
 double pelvisLengthPerHeight(Sex sex);

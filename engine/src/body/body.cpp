@@ -50,6 +50,9 @@ struct Landmarks {
     bool shankRefAnterior = false;
     const Track* ank = nullptr;
     const Track* med = nullptr;
+    // Two shank markers besides ANK (TT and HF, or TIB): the shank can be tracked rigidly.
+    const Track* cluster1 = nullptr;
+    const Track* cluster2 = nullptr;
     const Track* hee = nullptr;
     const Track* mt1 = nullptr;
     const Track* mt5 = nullptr;
@@ -103,6 +106,15 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
         g.shankRefName = p + n;
         g.shankRefAnterior = std::string(n) == "TT";
       }
+    {
+      std::vector<const Track*> c;
+      for (const char* n : {"TT", "HF", "TIB"})
+        if (get(p + n)) c.push_back(get(p + n));
+      if (c.size() >= 2) {
+        g.cluster1 = c[0];
+        g.cluster2 = c[1];
+      }
+    }
     g.kne = get(p + "KNE");
     g.knm = get(p + "KNM");
     g.ank = get(p + "ANK");
@@ -461,6 +473,49 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
     k.notes.push_back("frames " + frameRanges(bad) +
                       ": a needed marker is missing; outputs there are NaN");
 
+  // Rigid shank tracking (CAST, Cappozzo et al. 1995): when the shank carries two markers
+  // besides ANK (WBDS: TT and HF), the knee centre the shank uses is its mean position in the
+  // technical frame {ANK, TT, HF}, so skin motion of the lateral knee marker over the femoral
+  // condyle does not tilt the shank. The thigh keeps the thigh-tracked centre (legs[].knee).
+  for (int s = 0; s < 2; ++s) {
+    const Side side = static_cast<Side>(s);
+    const auto& g = L.legs[s];
+    if (!g.cluster1) continue;
+    auto& leg = k.legs[s];
+    Vec3 mean = Vec3::Zero();
+    int cnt = 0;
+    for (int f = 0; f < n; ++f) {
+      const Vec3 kjc = row(leg.knee, f), ank = row(*g.ank, f), c1 = row(*g.cluster1, f),
+                 c2 = row(*g.cluster2, f);
+      if (!(kjc.allFinite() && ank.allFinite() && c1.allFinite() && c2.allFinite())) continue;
+      mean += technicalFrame(ank, c1, c2).transpose() * (kjc - ank);
+      ++cnt;
+    }
+    if (cnt == 0) continue;
+    mean /= cnt;
+    auto& S = k.segments[static_cast<int>(legSegment(side, LegSegment::Shank))];
+    auto& F = k.segments[static_cast<int>(legSegment(side, LegSegment::Foot))];
+    for (int f = 0; f < n; ++f) {
+      const Vec3 ank = row(*g.ank, f), c1 = row(*g.cluster1, f), c2 = row(*g.cluster2, f);
+      if (!(row(leg.knee, f).allFinite() && ank.allFinite() && c1.allFinite() && c2.allFinite()))
+        continue;
+      const Vec3 kjcS = ank + technicalFrame(ank, c1, c2) * mean;
+      Vec3 ajc = row(leg.ankle, f);
+      if (method[s] == Method::Offset)
+        ajc = offsetCentre(kjcS, ank, aw[s],
+                           [&](const Vec3& u) { return ankleLateral(g, f, kjcS, u, side); });
+      leg.ankle.row(f) = ajc.transpose();
+      S.R[f] = segmentFrame(kjcS, ajc, ank, side);
+      S.origin.row(f) = kjcS.transpose();
+      F.R[f] = footFrame(row(leg.heel, f), row(leg.toe, f), ajc);
+      F.origin.row(f) = ajc.transpose();
+    }
+    std::ostringstream os;
+    os << sideName(side) << " shank tracked rigidly by ANK and two shank markers (knee centre "
+       << "at its trial-mean position in that frame)";
+    k.notes.push_back(os.str());
+  }
+
   k.segments[0].length = pw;
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);
@@ -468,7 +523,7 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
     k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].length =
         meanDistance(leg.hip, leg.knee);
     k.segments[static_cast<int>(legSegment(side, LegSegment::Shank))].length =
-        meanDistance(leg.knee, leg.ankle);
+        meanDistance(k.segment(legSegment(side, LegSegment::Shank)).origin, leg.ankle);
     k.segments[static_cast<int>(legSegment(side, LegSegment::Foot))].length =
         meanDistance(leg.heel, leg.toe);
   }
