@@ -334,3 +334,34 @@ TEST(BodyRajagopal, StaticCalibrationAndWalk) {
   for (const auto& n : k.notes) noted = noted || n.find("static calibration") != std::string::npos;
   EXPECT_TRUE(noted);
 }
+
+TEST(BodyPlugInGait, BmclabGaitC3d) {
+  // Helen Hayes / Plug-in Gait names; medial knee and ankle markers repeated as KNE / ANK
+  // (renamed KNE_2 / ANK_2 by the C3D reader) are picked up by the built-in mapping.
+  const Trial trial = filterTrial(loadTrial({kData + "/bmclab/Gait.c3d"}));
+  const MarkerSet& set = chooseMarkerSet(trial);
+  EXPECT_EQ(set.name, "PlugInGait");
+  SubjectInfo subj;
+  subj.height = 1.70;
+  subj.mass = 70;
+  const Kinematics k = computeKinematics(trial, set, subj);
+  bool medial = false;
+  for (const auto& n : k.notes) medial = medial || n.find("medial markers of the trial") != std::string::npos;
+  EXPECT_TRUE(medial);
+  for (int s = 0; s < 2; ++s) {
+    double kmax = -1e9, amin = 1e9, amax = -1e9;
+    for (int f = 0; f < k.frameCount; ++f) {
+      const double kn = k.jointAngles[s][1](f, 0) * kRad2Deg, an = k.jointAngles[s][2](f, 0) * kRad2Deg;
+      if (!std::isfinite(kn) || !std::isfinite(an)) continue;
+      kmax = std::max(kmax, kn);
+      amin = std::min(amin, an);
+      amax = std::max(amax, an);
+    }
+    std::printf("Gait.c3d %s: knee flexion max %.1f deg, ankle %.1f .. %.1f deg\n",
+                sideName(static_cast<Side>(s)), kmax, amin, amax);
+    EXPECT_GT(kmax, 45);
+    EXPECT_LT(kmax, 80);
+    EXPECT_GT(amin, -35);
+    EXPECT_LT(amax, 30);
+  }
+}

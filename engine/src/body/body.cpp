@@ -47,7 +47,7 @@ struct Landmarks {
     const Track* knm = nullptr;
     const Track* shankRef = nullptr;  // TT (anterior) or HF / TIB (lateral)
     std::string shankRefName;
-    bool shankRefAnterior = false;
+    bool thighRefIsGtr = false;
     const Track* ank = nullptr;
     const Track* med = nullptr;
     // Two shank markers besides ANK (TT and HF, or TIB): the shank can be tracked rigidly.
@@ -99,12 +99,13 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
       if (!g.thighRef && get(p + n)) {
         g.thighRef = get(p + n);
         g.thighRefName = p + n;
+        g.thighRefIsGtr = std::string(n) == "GTR";
       }
     for (const char* n : {"TT", "HF", "TIB"})
       if (!g.shankRef && get(p + n)) {
         g.shankRef = get(p + n);
         g.shankRefName = p + n;
-        g.shankRefAnterior = std::string(n) == "TT";
+
       }
     {
       std::vector<const Track*> c;
@@ -171,16 +172,30 @@ std::pair<double, double> pelvisSize(const Landmarks& L, int frames) {
   return {w / n, d / n};
 }
 
-// Lateral (right leg: +Z-ish, left leg: −Z-ish) direction at the knee, orthogonal to u.
-Vec3 kneeLateral(const Vec3& hjc, const Vec3& ref, const Vec3& u) { return orthoUnit(ref - hjc, u); }
+double sideSign(Side side) { return side == Side::Right ? 1.0 : -1.0; }
 
-Vec3 ankleLateral(const Landmarks::Leg& g, int f, const Vec3& kjc, const Vec3& u, Side side) {
+// Lateral direction at the knee, orthogonal to the thigh axis u: away from the greater
+// trochanter (a lateral landmark) when there is one; otherwise the pelvis's medio-lateral axis
+// (a THI wand / cluster marker may sit anywhere on the thigh; this ignores hip rotation).
+Vec3 kneeLateral(const Landmarks::Leg& g, const Vec3& hjc, const Vec3& ref, const Vec3& u,
+                 const Mat3& Rpelvis, Side side) {
+  if (g.thighRefIsGtr) return orthoUnit(ref - hjc, u);
+  return orthoUnit(sideSign(side) * Rpelvis.col(2), u);
+}
+
+// Lateral direction at the ankle, orthogonal to the shank axis u: from the tibial tuberosity
+// (anterior: lateral = anterior × up on the right), else away from the fibular head (lateral),
+// else the thigh's medio-lateral axis (a TIB marker's placement is unknown; ignores knee
+// rotation).
+Vec3 ankleLateral(const Landmarks::Leg& g, int f, const Vec3& kjc, const Vec3& u, Side side,
+                  const Mat3& Rthigh) {
   const Vec3 ref = row(*g.shankRef, f);
-  if (g.shankRefAnterior) {
+  if (g.shankRefName.ends_with("TT")) {
     const Vec3 a = orthoUnit(ref - kjc, u);
     return side == Side::Right ? Vec3(a.cross(u)) : Vec3(u.cross(a));
   }
-  return orthoUnit(ref - kjc, u);
+  if (g.shankRefName.ends_with("HF")) return orthoUnit(ref - kjc, u);
+  return orthoUnit(sideSign(side) * Rthigh.col(2), u);
 }
 
 // Lateral-offset joint centre: c = lateral − (w/2) n̂ with n̂ the lateral direction orthogonal to
@@ -394,7 +409,12 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
       os << "lateral markers offset medially by half the joint width: knee width "
          << kw[s] * 1000 << " mm" << (defK ? " (default 0.078 H)" : "") << ", ankle width "
          << aw[s] * 1000 << " mm" << (defA ? " (default 0.053 H)" : "")
-         << "; medial direction from " << g.thighRefName << " (knee) and " << g.shankRefName
+         << "; medial direction "
+         << (g.thighRefIsGtr ? "away from " + g.thighRefName : std::string("along the pelvis axis"))
+         << " (knee) and "
+         << (g.shankRefName.ends_with("TT")   ? "from " + g.shankRefName + " (anterior)"
+             : g.shankRefName.ends_with("HF") ? "away from " + g.shankRefName
+                                              : std::string("along the thigh axis"))
          << " (ankle)";
     }
     k.notes.push_back(os.str());
@@ -441,10 +461,13 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
           break;
         }
         case Method::Offset: {
-          kjc = offsetCentre(hjc, kne, kw[s],
-                             [&](const Vec3& u) { return kneeLateral(hjc, tref, u); });
-          ajc = offsetCentre(kjc, ank, aw[s],
-                             [&](const Vec3& u) { return ankleLateral(g, f, kjc, u, side); });
+          kjc = offsetCentre(hjc, kne, kw[s], [&](const Vec3& u) {
+            return kneeLateral(g, hjc, tref, u, Rp, side);
+          });
+          const Mat3 Rt = segmentFrame(hjc, kjc, kne, side);
+          ajc = offsetCentre(kjc, ank, aw[s], [&](const Vec3& u) {
+            return ankleLateral(g, f, kjc, u, side, Rt);
+          });
           break;
         }
       }
@@ -502,8 +525,9 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
       const Vec3 kjcS = ank + technicalFrame(ank, c1, c2) * mean;
       Vec3 ajc = row(leg.ankle, f);
       if (method[s] == Method::Offset)
-        ajc = offsetCentre(kjcS, ank, aw[s],
-                           [&](const Vec3& u) { return ankleLateral(g, f, kjcS, u, side); });
+        ajc = offsetCentre(kjcS, ank, aw[s], [&](const Vec3& u) {
+          return ankleLateral(g, f, kjcS, u, side, k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].R[f]);
+        });
       leg.ankle.row(f) = ajc.transpose();
       S.R[f] = segmentFrame(kjcS, ajc, ank, side);
       S.origin.row(f) = kjcS.transpose();
