@@ -332,3 +332,19 @@ TEST(CableSampling, SamplesTheStrideFromKinematics) {
   in.stride.end = 1.5;
   EXPECT_THROW(sampleCableSubject(in), InputError);
 }
+
+TEST(CableEvaluator, SynergyMatrixStacksSubjects) {
+  auto pop = syntheticPopulation(3);
+  CableEvaluator ev(pop);
+  Design d = defaultDesign();
+  d.subsystems[3].enabled = false;
+  const auto r = ev.evaluate(d);
+  const Eigen::MatrixXd q = extensionMatrix(*r);
+  ASSERT_EQ(q.rows(), 3 * kCycleSamples);
+  ASSERT_EQ(q.cols(), 5);
+  EXPECT_EQ(r->subsystems[3], nullptr);
+  EXPECT_EQ(q(kCycleSamples + 7, 4), r->subsystems[5]->extensionPerHeight.perSubject(7, 1));
+  EXPECT_EQ(q(2 * kCycleSamples + 100, 2), r->subsystems[2]->extensionPerHeight.perSubject(100, 2));
+  const Eigen::MatrixXd t = tensionMatrix(*r);
+  EXPECT_EQ(t(50, 0), r->subsystems[0]->tension.perSubject(50, 0));
+}

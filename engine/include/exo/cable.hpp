@@ -203,6 +203,12 @@ struct CableResult {
   const SubsystemResult* find(Joint j, Side s) const;
 };
 
+/// Synergy input (METHOD.md section 9): rows = kCycleSamples per subject, subjects stacked in
+/// population order; columns = the enabled subsystems in design order. Δl / H (dimensionless).
+Eigen::MatrixXd extensionMatrix(const CableResult& r);
+/// The same layout with the tensions (N).
+Eigen::MatrixXd tensionMatrix(const CableResult& r);
+
 /// Reusable scratch memory of the cable kernel (one per thread; no allocation per evaluation).
 struct CableWorkspace;
 struct CableWorkspaceDeleter {

@@ -12,6 +12,28 @@ const SubsystemResult* CableResult::find(Joint j, Side s) const {
   return nullptr;
 }
 
+namespace {
+Eigen::MatrixXd stacked(const CableResult& r, CurveSet SubsystemResult::*curve) {
+  int cols = 0;
+  for (const auto& s : r.subsystems) cols += s ? 1 : 0;
+  const auto ns = static_cast<Eigen::Index>(r.subjectIds.size());
+  Eigen::MatrixXd q(ns * kCycleSamples, cols);
+  int k = 0;
+  for (const auto& s : r.subsystems) {
+    if (!s) continue;
+    const CycleCurves& c = ((*s).*curve).perSubject;
+    for (Eigen::Index j = 0; j < ns; ++j) q.block(j * kCycleSamples, k, kCycleSamples, 1) = c.col(j);
+    ++k;
+  }
+  return q;
+}
+}  // namespace
+
+Eigen::MatrixXd extensionMatrix(const CableResult& r) {
+  return stacked(r, &SubsystemResult::extensionPerHeight);
+}
+Eigen::MatrixXd tensionMatrix(const CableResult& r) { return stacked(r, &SubsystemResult::tension); }
+
 CableEvaluator::CableEvaluator(std::shared_ptr<const CablePopulation> population)
     : population_(std::move(population)), ws_(makeCableWorkspace()) {
   if (!population_ || population_->subjects.empty()) {
@@ -28,20 +50,26 @@ namespace {
 void initCurve(CurveSet& c, int n) { c.perSubject.resize(kCycleSamples, n); }
 
 void finishCurve(CurveSet& c) {
+  using Col = Eigen::Array<double, kCycleSamples, 1>;
   const int n = static_cast<int>(c.perSubject.cols());
-  const double* x = c.perSubject.data();  // column-major: subject s, sample i at s·101 + i
-  for (int i = 0; i < kCycleSamples; ++i) {
-    double sum = 0;
-    for (int s = 0; s < n; ++s) sum += x[s * kCycleSamples + i];
-    const double m = sum / n;
-    double ss = 0;
-    for (int s = 0; s < n; ++s) {
-      const double d = x[s * kCycleSamples + i] - m;
-      ss += d * d;
-    }
-    c.mean[i] = m;
-    c.sd[i] = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-  }
+  const double* x = c.perSubject.data();  // column-major: one contiguous column per subject
+  Col sum = Col::Zero();
+  for (int s = 0; s < n; ++s) sum += Eigen::Map<const Col>(x + s * kCycleSamples);
+  const Col mean = sum / n;
+  Col ss = Col::Zero();
+  for (int s = 0; s < n; ++s) ss += (Eigen::Map<const Col>(x + s * kCycleSamples) - mean).square();
+  c.mean = mean.matrix();
+  if (n > 1)
+    c.sd = (ss / (n - 1)).sqrt().matrix();
+  else
+    c.sd.setZero();
+}
+
+/// A curve that is zero for every subject (a joint the cable does not cross).
+void zeroCurve(CurveSet& c) {
+  c.perSubject.setZero();
+  c.mean.setZero();
+  c.sd.setZero();
 }
 
 template <class Pred>
@@ -97,6 +125,14 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
   const double speedPerReel = act.gearRatio / act.pulleyRadius;
   const int j = static_cast<int>(c.joint);
   const int ref = d.reference == ExtensionReference::OwnContact ? kReferenceSample : 0;
+  // Joints the cable crosses: a point on a segment distal to the joint (same for every subject).
+  std::array<bool, kJointCount> crosses{};
+  auto level = [](PointSegment p) { return p == PointSegment::Heel ? 3 : static_cast<int>(p) + 1; };
+  for (int jj = 0; jj < kJointCount; ++jj) {
+    bool x = level(c.anchor.segment) >= jj + 1;
+    for (const CablePoint& p : c.via) x = x || level(p.segment) >= jj + 1;
+    crosses[static_cast<std::size_t>(jj)] = x;
+  }
 
   for (int s = 0; s < ns; ++s) {
     const CableSubject& subj = subjects[static_cast<std::size_t>(s)];
@@ -127,7 +163,7 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
     CableSubjectSummary& sum = r->summary[static_cast<std::size_t>(s)];
     double peakSide = 0;
     for (int jj = 0; jj < kJointCount; ++jj)
-      for (int a = 0; a < 3; ++a) {
+      for (int a = 0; a < 3 && fd.crosses[static_cast<std::size_t>(jj)]; ++a) {
         const PoseSamples& arm = fd.arm[3 * jj + a];
         double* ma = col(r->momentArm[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
         double* cm =
@@ -140,16 +176,27 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
     {
       const double* sx = col(r->cableMoment[static_cast<std::size_t>(j)][0]);
       const double* sy = col(r->cableMoment[static_cast<std::size_t>(j)][1]);
-      for (int i = 0; i < kCycleSamples; ++i) peakSide = std::max(peakSide, std::sqrt(sx[i] * sx[i] + sy[i] * sy[i]));
+      for (int i = 0; i < kCycleSamples; ++i)
+        peakSide = std::max(peakSide, std::sqrt(sx[i] * sx[i] + sy[i] * sy[i]));
     }
     int idleCount = 0;
+    {
+      using Col = Eigen::Array<double, kCycleSamples, 1>;
+      const Eigen::Map<const Col> T(ten), v(vr), x(ext);
+      Col::Map(tm) = T * torquePerTension;
+      Col::Map(wm) = speedPerReel * v;
+      Col::Map(pw) = T * v;
+      // e(T) = T / k_c + x_b(T), x_b = 2T / (b + √(b² + 4aT)) (see bodyCompression)
+      const double a = c.body.a, b = c.body.b;
+      if (c.body.enabled)
+        Col::Map(el) =
+            (T > 0).select(T / c.cableStiffness + 2 * T / (b + (b * b + 4 * a * T).sqrt()), 0.0);
+      else
+        Col::Map(el) = T / c.cableStiffness;
+      Col::Map(mp) = x - Eigen::Map<const Col>(el);
+    }
     for (int i = 0; i < kCycleSamples; ++i) {
       const double T = ten[i];
-      tm[i] = T * torquePerTension;
-      wm[i] = speedPerReel * vr[i];
-      pw[i] = T * vr[i];
-      el[i] = cableElongation(c, T);
-      mp[i] = ext[i] - el[i];
       std::uint8_t f = fd.flags[i];
       if (std::abs(tm[i]) > act.continuousTorque) f |= kFlagOverTorque;
       if (T * act.pulleyRadius > act.gearboxContinuousTorque) f |= kFlagOverGearbox;
@@ -172,10 +219,9 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
     sum.idle = runs([&](int i) { return ten[i] == 0; });
     sum.push = runs([&](int i) { return (r->flags(i, s) & kFlagPush) != 0; });
     sum.overload = runs([&](int i) { return (r->flags(i, s) & kFlagOverload) != 0; });
-    for (const PhaseInterval& p : sum.idle)
-      if (p.end - p.start > sum.longestIdle.end - sum.longestIdle.start ||
-          (sum.longestIdle.end == 0 && sum.longestIdle.start == 0))
-        sum.longestIdle = p;
+    for (std::size_t k = 0; k < sum.idle.size(); ++k)
+      if (k == 0 || sum.idle[k].end - sum.idle[k].start > sum.longestIdle.end - sum.longestIdle.start)
+        sum.longestIdle = sum.idle[k];
     const int np = r->pointCount;
     for (int i = 0; i < kCycleSamples; ++i)
       for (int p = 0; p < np; ++p)
@@ -189,10 +235,18 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
                        &r->motorTorque, &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation,
                        &r->motorPosition})
     finishCurve(*cs);
-  for (auto& jm : r->momentArm)
-    for (auto& a : jm) finishCurve(a);
-  for (auto& jm : r->cableMoment)
-    for (auto& a : jm) finishCurve(a);
+  for (int jj = 0; jj < kJointCount; ++jj)
+    for (int a = 0; a < 3; ++a) {
+      CurveSet& ma = r->momentArm[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)];
+      CurveSet& cm = r->cableMoment[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)];
+      if (crosses[static_cast<std::size_t>(jj)]) {
+        finishCurve(ma);
+        finishCurve(cm);
+      } else {
+        zeroCurve(ma);
+        zeroCurve(cm);
+      }
+    }
   return r;
 }
 
