@@ -156,6 +156,11 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     t.frameCount = n;
     t.markers.resize(mc.labels.size());
     for (std::size_t m = 0; m < mc.labels.size(); ++m) {
+      bool any = false;
+      for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + 1 + 3 * m]);
+      if (!any) fail(mkrPath, lineOf[0], header[1 + 3 * m], "the marker has no sample (NaN column)");
+    }
+    for (std::size_t m = 0; m < mc.labels.size(); ++m) {
       Marker& mk = t.markers[m];
       mk.label = mc.labels[m];
       mk.xyz.resize(n, 3);
@@ -200,15 +205,15 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
       const double v = cells[r * nc];
       if (v != std::floor(v)) frames = false;
     }
-    for (int r = 1; r < n; ++r)
-      if (!(cells[r * nc] > cells[(r - 1) * nc]))
-        fail(grfPath, lineOf[r], header[0], frames ? "frame number does not increase" : "time does not increase");
-    if (frames)
-      for (int r = 1; r < n; ++r)
-        if (cells[r * nc] != cells[(r - 1) * nc] + 1)
-          fail(grfPath, lineOf[r], header[0],
-               "frame " + std::to_string(static_cast<long long>(cells[r * nc])) + " follows frame " +
-                   std::to_string(static_cast<long long>(cells[(r - 1) * nc])) + " (frames missing)");
+    for (int r = 1; r < n; ++r) {
+      if (frames && cells[r * nc] != cells[(r - 1) * nc] + 1)
+        fail(grfPath, lineOf[r], header[0],
+             "frame " + std::to_string(static_cast<long long>(cells[r * nc])) + " follows frame " +
+                 std::to_string(static_cast<long long>(cells[(r - 1) * nc])) +
+                 " (frames missing or out of order)");
+      if (!frames && !(cells[r * nc] > cells[(r - 1) * nc]))
+        fail(grfPath, lineOf[r], header[0], "time does not increase");
+    }
     double rate = 0, start = 0;
     const double ratio = static_cast<double>(n) / t.frameCount;
     const double k = std::round(ratio);
@@ -219,6 +224,9 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     } else {
       // Same duration as the markers.
       rate = io::snapRate(n / (t.frameCount / t.markerRate));
+      t.warnings.push_back(grfPath + ": " + std::to_string(n) + " plate rows are not a whole multiple of " +
+                           std::to_string(t.frameCount) + " marker rows; plate rate " +
+                           std::to_string(rate) + " Hz from equal durations");
     }
     start = frames ? t.startTime + (cells[0] - 1) / rate : cells[0];
     // Rates and spans must agree with the markers within a few frames.
@@ -292,6 +300,11 @@ CurveTable readWbdsCurves(const std::string& path) {
   if (cells[0] < -1e-9 || cells[(n - 1) * nc] > 100.0 + 1e-9)
     fail(path, lineOf[cells[0] < 0 ? 0 : n - 1], header[0],
          "abscissa outside 0..100 % of the stride");
+  for (std::size_t c = 1; c < nc; ++c) {
+    bool any = false;
+    for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + c]);
+    if (!any) fail(path, lineOf[0], header[c], "the column has no value (NaN column)");
+  }
   CurveTable ct;
   ct.source = path;
   ct.abscissaName = "percent";
