@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <limits>
 #include <memory>
 #include <string>
@@ -208,6 +209,13 @@ struct CableResult {
 Eigen::MatrixXd extensionMatrix(const CableResult& r);
 /// The same layout with the tensions (N).
 Eigen::MatrixXd tensionMatrix(const CableResult& r);
+
+/// CSV of every curve (long format: one row per subject, subsystem and cycle sample, plus
+/// `mean` and `sd` rows per subsystem and sample). Header documents units. Thread-safe.
+void writeCableCsv(const CableResult& r, std::ostream& out);
+/// Human-readable per-subject summary (peak tension, peak motor torque in mN·m, longest idle
+/// phase, maximum shortening, overloads), one line per subject and subsystem.
+void writeCableSummary(const CableResult& r, std::ostream& out);
 
 /// Reusable scratch memory of the cable kernel (one per thread; no allocation per evaluation).
 struct CableWorkspace;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <atomic>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,5 +65,9 @@ std::shared_ptr<const SweepResult> runSweep(const CablePopulation& population,
                                             const SweepRequest& request,
                                             const std::atomic<bool>* cancel = nullptr,
                                             const SweepProgress& progress = {});
+
+/// CSV of a sweep: one row per touched subsystem and cell (x_c, y_c, flexion arms at hip, knee,
+/// ankle in m, peak tension in N, peak side moment in N·m).
+void writeSweepCsv(const SweepResult& r, const Design& d, std::ostream& out);
 
 }  // namespace exo
