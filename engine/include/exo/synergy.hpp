@@ -24,6 +24,7 @@
 /// analyzer per thread. Results are plain values, read-only once returned.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -182,6 +183,22 @@ SynergyInput angleSynergyInput(const std::vector<SynergySubjectKinematics>& subj
 /// kCycleSamples rows per subject. Stride durations come from `population` when given.
 /// Throws InputError naming the missing subsystem when a joint × leg cable is absent/disabled.
 SynergyInput cableSynergyInput(const CableResult& cables, const CablePopulation* population);
+
+struct PopulationResult;
+struct SubjectResult;
+
+/// What the synergy stage takes from a computed population: a cable population (one right
+/// stride per subject — the first that passed the dynamics checks — the left leg on the same
+/// instants, internal flexion moments per frame for the tensions) and the same windows for the
+/// angle synergies. Subjects without a result or a usable right stride are skipped with a note.
+struct SynergyPopulation {
+  std::shared_ptr<const CablePopulation> cables;
+  std::vector<SynergySubjectKinematics> kinematics;
+  std::vector<std::shared_ptr<const SubjectResult>> keep;  ///< owners of the kinematics
+  std::vector<std::string> notes;
+};
+/// Throws InputError when no subject is usable.
+SynergyPopulation synergyPopulation(const PopulationResult& population);
 
 /// Fixed-width text table of cumulative VAF (%) per n*: pooled, then per-subject mean ± SD.
 std::string formatVafTable(const SynergyResult& result);
