@@ -263,7 +263,8 @@ SceneModel::SceneModel(vtkRenderer* renderer) : d_(std::make_unique<Impl>()) {
     d_->segActors[i]->VisibilityOff();
     ren->AddActor(d_->segActors[i]);
   }
-  d_->backpack = makeActor(loadMeshResource(":/exo/meshes/backpack.obj"), QColor(88, 98, 112));
+  d_->backpack = makeActor(loadMeshResource(":/exo/meshes/backpack.obj"), QColor(96, 108, 124));
+  d_->backpack->GetProperty()->SetAmbient(0.35);
   d_->backpackXf = vtkSmartPointer<vtkTransform>::New();
   d_->backpack->SetUserTransform(d_->backpackXf);
   d_->backpack->VisibilityOff();
@@ -374,13 +375,27 @@ void SceneModel::setInput(std::shared_ptr<const SceneInput> input) {
   }
   d_->focus = n ? Vec3(sum / n) : Vec3(0, 0.9, 0);
   d_->focus.y() *= 0.85;
-  // Floor centred under the stride.
-  const double fx = d_->focus.x(), fz = d_->focus.z();
+  // Floor under the whole walkway: the pelvis's horizontal range over the trial ± 2 m.
+  double x0 = d_->focus.x(), x1 = d_->focus.x(), z0 = d_->focus.z(), z1 = d_->focus.z();
+  const Track& po = k.segment(SegmentId::Pelvis).origin;
+  for (int i = 0; i < po.rows(); ++i) {
+    if (!po.row(i).allFinite()) continue;
+    x0 = std::min(x0, po(i, 0));
+    x1 = std::max(x1, po(i, 0));
+    z0 = std::min(z0, po(i, 2));
+    z1 = std::max(z1, po(i, 2));
+  }
+  x0 = std::floor(x0 - 2);
+  x1 = std::ceil(x1 + 2);
+  z0 = std::floor(z0 - 2);
+  z1 = std::ceil(z1 + 2);
   for (auto* src : {d_->floorSrc.Get(), d_->gridSrc.Get()}) {
     const double y = src == d_->gridSrc.Get() ? 0.001 : 0.0;
-    src->SetOrigin(fx - 3, y, fz - 2);
-    src->SetPoint1(fx + 3, y, fz - 2);
-    src->SetPoint2(fx - 3, y, fz + 2);
+    src->SetOrigin(x0, y, z0);
+    src->SetPoint1(x1, y, z0);
+    src->SetPoint2(x0, y, z1);
+    if (src == d_->gridSrc.Get())
+      src->SetResolution(static_cast<int>(2 * (x1 - x0)), static_cast<int>(2 * (z1 - z0)));
     src->Update();
   }
   for (const ScenePlate& pl : input_->plates) {
@@ -460,6 +475,19 @@ void SceneModel::setTime(double percent) {
   if (!input_ || !input_->kinematics || input_->kinematics->frameCount == 0) return;
   const Kinematics& k = *input_->kinematics;
   const double frame = frameAtPercent(*input_, percent_);
+  if (follow_) {
+    const SegmentPose pelvis = interpolatePose(k, SegmentId::Pelvis, frame);
+    if (pelvis.origin.allFinite() && pelvis.origin.norm() > 0) {
+      vtkCamera* cam = d_->ren->GetActiveCamera();
+      double fp[3], pos[3];
+      cam->GetFocalPoint(fp);
+      cam->GetPosition(pos);
+      const double dx = pelvis.origin.x() - fp[0], dz = pelvis.origin.z() - fp[2];
+      cam->SetFocalPoint(fp[0] + dx, fp[1], fp[2] + dz);
+      cam->SetPosition(pos[0] + dx, pos[1], pos[2] + dz);
+      d_->focus = Vec3(pelvis.origin.x(), d_->focus.y(), pelvis.origin.z());
+    }
+  }
   for (int i = 0; i < kSegmentCount; ++i) {
     const auto s = static_cast<SegmentId>(i);
     const SegmentPose p = interpolatePose(k, s, frame);
@@ -514,13 +542,18 @@ void SceneModel::applyCamera(CameraPreset preset) {
     case CameraPreset::ThreeQuarter: dir = Vec3(0.75, 0.35, 0.85); break;
   }
   dir.normalize();
-  const double dist = 4.2;
+  const double dist = 4.6;
   cam->SetFocalPoint(f.x(), f.y(), f.z());
   const Vec3 pos = f + dist * dir;
   cam->SetPosition(pos.x(), pos.y(), pos.z());
   cam->SetViewUp(0, 1, 0);
   cam->SetViewAngle(30);
   d_->ren->ResetCameraClippingRange();
+}
+
+void SceneModel::setFollow(bool on) {
+  follow_ = on;
+  setTime(percent_);
 }
 
 void SceneModel::setCablesVisible(bool on) {

@@ -101,6 +101,10 @@ class SceneModel {
   void setCablesVisible(bool on);
   void setForcesVisible(bool on);
   void setBodyOpacity(double a);
+  /// Camera follows the pelvis along the walkway (on by default): camera and focal point are
+  /// translated with the pelvis's horizontal position at the current time.
+  void setFollow(bool on);
+  bool follow() const { return follow_; }
   /// Bounding box of the body actors at the current time (lab frame, m), for tests.
   std::array<double, 6> bodyBounds() const;
 
@@ -109,6 +113,7 @@ class SceneModel {
   std::unique_ptr<Impl> d_;
   std::shared_ptr<const SceneInput> input_;
   double percent_ = 0;
+  bool follow_ = true;
 };
 
 }  // namespace exo::widgets

@@ -1,0 +1,95 @@
+#pragma once
+/// \file main_window.hpp
+/// The workbench window: 3D view (centre), subject list and anthropometry (left docks), charts
+/// (right dock), timeline (bottom dock), menus, toolbar, status bar with progress and cancel.
+/// It posts requests to the engine thread (EngineClient) and shows the snapshots it gets back.
+///
+/// Thread contract: GUI thread only.
+
+#include "engine_worker.hpp"
+#include "snapshot.hpp"
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include <memory>
+
+class QLabel;
+class QProgressBar;
+class QToolButton;
+class QMenu;
+class QAction;
+
+namespace exo::widgets {
+class VtkView;
+class SceneModel;
+class ChartsPanel;
+class Timeline;
+class SubjectPanel;
+class AnthropometryView;
+}  // namespace exo::widgets
+
+namespace exo::app {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  /// `compute` is the engine pipeline (makeEngineCompute() in the application; tests inject
+  /// their own).
+  explicit MainWindow(ComputeFunction compute, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Loads a population folder (or trial files) with a design; asynchronous.
+  void loadPopulation(const QString& dir, const QString& designFile = {});
+  void loadTrialFiles(const QStringList& files, const QString& designFile = {});
+
+  SnapshotPtr snapshot() const { return snapshot_; }
+  int currentSubject() const;
+  void selectSubject(int index);
+
+  widgets::VtkView* view() const { return view_; }
+  widgets::SceneModel* scene() const { return scene_.get(); }
+  widgets::ChartsPanel* charts() const { return charts_; }
+  widgets::Timeline* timeline() const { return timeline_; }
+  widgets::SubjectPanel* subjects() const { return subjects_; }
+  EngineClient* engine() const { return engine_; }
+  /// Status-bar text shown when nothing is loaded (tests read it).
+  QString stateText() const;
+
+ signals:
+  /// A load finished (with a result, a failure or a cancellation); `ok` = a population is shown.
+  void populationSettled(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildUi();
+  void buildMenus();
+  void showSnapshot(const SnapshotPtr& s);
+  void showEmptyState(const QString& why);
+  void setTime(double percent);
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  void openPopulationDialog();
+  void openTrialsDialog();
+  void saveScreenshotDialog();
+
+  EngineClient* engine_ = nullptr;
+  SnapshotPtr snapshot_;
+  widgets::VtkView* view_ = nullptr;
+  std::unique_ptr<widgets::SceneModel> scene_;
+  widgets::ChartsPanel* charts_ = nullptr;
+  widgets::Timeline* timeline_ = nullptr;
+  widgets::SubjectPanel* subjects_ = nullptr;
+  widgets::AnthropometryView* anthro_ = nullptr;
+  QLabel* status_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QToolButton* cancelBtn_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QString design_;
+  QString emptyReason_;
+};
+
+}  // namespace exo::app

@@ -1,0 +1,60 @@
+#pragma once
+/// \file snapshot.hpp
+/// The immutable result the engine thread hands to the GUI: per subject what the 3D view,
+/// subject list and anthropometry view show, and per chart the population mean ± SD and every
+/// subject's curve (kCycleSamples samples each). Built once on the engine thread, then only read.
+///
+/// Thread contract: published as std::shared_ptr<const PopulationSnapshot>; never mutated after
+/// it leaves the worker, so any thread may read it without locks.
+
+#include "exo/widgets/cycle_chart.hpp"
+#include "exo/widgets/scene_model.hpp"
+#include "exo/widgets/subject_panel.hpp"
+
+#include <QMetaType>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+#include <vector>
+
+namespace exo::app {
+
+struct SubjectResult {
+  widgets::SubjectRow row;
+  std::shared_ptr<const widgets::SceneInput> scene;  ///< nullptr when kinematics failed
+  std::vector<widgets::SegmentRow> segments;
+  double strideSeconds = 1.1;  ///< duration of the displayed stride (s)
+};
+
+/// One chart's data over the population.
+struct CurveGroup {
+  struct Entry {
+    QString name;
+    QColor color;
+    bool dashed = false;
+    std::vector<double> mean, sd;                 ///< population mean and SD
+    std::vector<std::vector<double>> perSubject;  ///< index = subject; empty = not available
+  };
+  QString id, title, yLabel;
+  std::vector<Entry> entries;
+};
+
+struct PopulationSnapshot {
+  quint64 requestId = 0;
+  QString source;       ///< folder or files loaded
+  QString designName;   ///< design file, or "default design"
+  std::vector<SubjectResult> subjects;
+  std::vector<CurveGroup> charts;
+  QStringList warnings;
+  double computeMs = 0;
+};
+
+using SnapshotPtr = std::shared_ptr<const PopulationSnapshot>;
+
+/// The chart specifications for subject `subject` (its curves plus the population bands).
+std::vector<widgets::ChartSpec> chartSpecsFor(const PopulationSnapshot& s, int subject);
+
+}  // namespace exo::app
+
+Q_DECLARE_METATYPE(exo::app::SnapshotPtr)
