@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QRect>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <gtest/gtest.h>
 
@@ -68,7 +69,9 @@ inline QString artifactPath(const QString& name) {
 #define EXO_GUI_TEST_MAIN()                                                    \
   int main(int argc, char** argv) {                                            \
     QSurfaceFormat::setDefaultFormat(exo::widgets::VtkView::defaultFormat());  \
+    QStandardPaths::setTestModeEnabled(true);                                  \
     QApplication app(argc, argv);                                              \
+    QApplication::setOrganizationName("ExosuitWorkbenchTests");                \
     ::testing::InitGoogleTest(&argc, argv);                                    \
     return RUN_ALL_TESTS();                                                    \
   }
