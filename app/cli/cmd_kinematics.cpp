@@ -87,9 +87,12 @@ int run(const Args& args) {
       mass = number(a, value());
     } else if (a == "--sex") {
       const std::string v = value();
-      if (v == "F" || v == "f") sex = Sex::Female;
-      else if (v == "M" || v == "m") sex = Sex::Male;
-      else throw InputError({"command line", -1, -1, -1, "--sex"}, "expected F or M, got '" + v + "'");
+      if (v == "F" || v == "f")
+        sex = Sex::Female;
+      else if (v == "M" || v == "m")
+        sex = Sex::Male;
+      else
+        throw InputError({"command line", -1, -1, -1, "--sex"}, "expected F or M, got '" + v + "'");
     } else if (a == "--markerset") {
       markerSetPath = value();
     } else if (a == "--csv") {
@@ -157,10 +160,10 @@ int run(const Args& args) {
     feet[s].heel = k.legs[s].heel;
     feet[s].toe = k.legs[s].toe;
   }
-  const Track pelvis = rm.find("RPSI") && rm.find("LPSI")
-                           ? Track(0.5 * (rm.find("RPSI")->xyz + rm.find("LPSI")->xyz))
-                           : (rm.find("SACR") ? rm.find("SACR")->xyz
-                                              : k.segment(SegmentId::Pelvis).origin);
+  const Track pelvis =
+      rm.find("RPSI") && rm.find("LPSI")
+          ? Track(0.5 * (rm.find("RPSI")->xyz + rm.find("LPSI")->xyz))
+          : (rm.find("SACR") ? rm.find("SACR")->xyz : k.segment(SegmentId::Pelvis).origin);
   std::vector<std::string> warnings;
   const auto contacts = detectContacts(raw, feet, {}, &warnings);
   const auto zeni = zeniEvents(feet, pelvis, trial.markerRate, trial.startTime);
@@ -190,8 +193,7 @@ int run(const Args& args) {
   for (int i = 0; i < kSegmentCount; ++i)
     add(std::string(segNames[i]) + "_elevation", k.segmentAngles[i]);
   const char* eul[3] = {"z", "y", "x"};
-  for (int c = 0; c < 3; ++c)
-    add(std::string("pelvis_euler_") + eul[c], k.segmentEuler[0].col(c));
+  for (int c = 0; c < 3; ++c) add(std::string("pelvis_euler_") + eul[c], k.segmentEuler[0].col(c));
 
   std::ofstream out(*csvOut);
   if (!out) throw InputError({*csvOut, -1, -1, -1, ""}, "cannot write");
@@ -219,14 +221,13 @@ int run(const Args& args) {
     }
     ++written;
     for (Eigen::Index r = 0; r < m.rows(); ++r) {
-      out << written << "," << sideLetter(st.side) << "," << st.start << "," << st.end << ","
-          << r;
+      out << written << "," << sideLetter(st.side) << "," << st.start << "," << st.end << "," << r;
       for (Eigen::Index c = 0; c < m.cols(); ++c) out << "," << m(r, c);
       out << "\n";
     }
   }
-  std::cout << "kinematics of " << trial.name << ": marker set " << set.name << ", "
-            << written << " strides -> " << *csvOut << "\n";
+  std::cout << "kinematics of " << trial.name << ": marker set " << set.name << ", " << written
+            << " strides -> " << *csvOut << "\n";
   for (const auto& n : k.notes) std::cout << "  note: " << n << "\n";
   if (written == 0) {
     std::cerr << "exosuit kinematics: no complete stride found in " << trial.name << "\n";

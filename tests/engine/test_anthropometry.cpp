@@ -115,9 +115,10 @@ TEST(Anthropometry, DeLevaBySex) {
 TEST(Anthropometry, CompiledTablesMatchSharedData) {
   const std::string dir = std::string(EXO_SHARED_DATA) + "/bsp/";
   const auto winter = readTable(dir + "BSP_DempsterWinter.txt", 1, 2);
-  const std::map<BspSegment, std::string> wName = {
-      {BspSegment::Pelvis, "Pelvis"}, {BspSegment::Thigh, "Thigh"},
-      {BspSegment::Shank, "Leg"}, {BspSegment::Foot, "Foot"}};
+  const std::map<BspSegment, std::string> wName = {{BspSegment::Pelvis, "Pelvis"},
+                                                   {BspSegment::Thigh, "Thigh"},
+                                                   {BspSegment::Shank, "Leg"},
+                                                   {BspSegment::Foot, "Foot"}};
   for (const auto& [segment, name] : wName) {
     ASSERT_TRUE(winter.count(name)) << name;
     const auto& v = winter.at(name);  // Mass, CM prox, CM dist, Rg CM, Rg prox, Rg dist

@@ -6,8 +6,8 @@
 #include "exo/error.hpp"
 #include "exo/markerset.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <fstream>
@@ -21,10 +21,16 @@ using Mat3 = Eigen::Matrix3d;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-double deg(double d) { return d * kPi / 180; }
+double deg(double d) {
+  return d * kPi / 180;
+}
 
-Mat3 rotZ(double t) { return Eigen::AngleAxisd(t, Vec3::UnitZ()).toRotationMatrix(); }
-Mat3 rotX(double t) { return Eigen::AngleAxisd(t, Vec3::UnitX()).toRotationMatrix(); }
+Mat3 rotZ(double t) {
+  return Eigen::AngleAxisd(t, Vec3::UnitZ()).toRotationMatrix();
+}
+Mat3 rotX(double t) {
+  return Eigen::AngleAxisd(t, Vec3::UnitX()).toRotationMatrix();
+}
 
 SubjectInfo subject() {
   SubjectInfo s;
@@ -179,8 +185,8 @@ TEST(Angles, CardanAndEulerRoundTrip) {
     EXPECT_LT((back - abc).norm(), 1e-12);
     EXPECT_LT((eulerZYX(fromEulerZYX(abc)) - abc).norm(), 1e-12);
     // Definitions: the products of elementary rotations.
-    const Mat3 R = rotZ(abc[0]) * rotX(abc[1]) *
-                   Eigen::AngleAxisd(abc[2], Vec3::UnitY()).toRotationMatrix();
+    const Mat3 R =
+        rotZ(abc[0]) * rotX(abc[1]) * Eigen::AngleAxisd(abc[2], Vec3::UnitY()).toRotationMatrix();
     EXPECT_LT((R - fromCardanZXY(abc)).norm(), 1e-12);
   }
 }
@@ -382,13 +388,13 @@ TEST(MarkerSets, BuiltinsParseAndChooseByLabels) {
     EXPECT_EQ(chooseMarkerSet(trialWithLabels(labels)).name, "WBDS");
   }
   // BMClab walk1 TRC (WBDS names plus medial markers).
-  EXPECT_EQ(chooseMarkerSet(trialWithLabels(trcLabels(std::string(EXO_SHARED_DATA) +
-                                                      "/bmclab/walk1.trc")))
+  EXPECT_EQ(chooseMarkerSet(
+                trialWithLabels(trcLabels(std::string(EXO_SHARED_DATA) + "/bmclab/walk1.trc")))
                 .name,
             "WBDS");
   // OpenSim Rajagopal walking and static trials.
-  const auto raj = trcLabels(std::string(EXO_SHARED_DATA) +
-                             "/opensim-rajagopal/motion_capture_walk.trc");
+  const auto raj =
+      trcLabels(std::string(EXO_SHARED_DATA) + "/opensim-rajagopal/motion_capture_walk.trc");
   EXPECT_EQ(raj.size(), 41u);
   EXPECT_EQ(chooseMarkerSet(trialWithLabels(raj)).name, "OpenSimRajagopal");
   const auto rajStatic =
@@ -398,10 +404,10 @@ TEST(MarkerSets, BuiltinsParseAndChooseByLabels) {
   EXPECT_TRUE(resolveMarkers(st, builtinMarkerSet("OpenSimRajagopal")).find("RKNM"));
   EXPECT_TRUE(resolveMarkers(st, builtinMarkerSet("OpenSimRajagopal")).find("LMED"));
   // Plug-in Gait labels of BMClab Gait.c3d (POINT:LABELS), one with a Vicon subject prefix.
-  const std::vector<std::string> pig = {"RSHO", "ROFF", "RELB", "RWRI", "LSHO", "LELB",
-                                        "LWRI", "RASI", "LASI", "VSAC", "RTHI", "RKNE",
-                                        "RSHA", "RANK", "RHEE", "RTOE", "LTHI", "LKNE",
-                                        "LSHA", "LANK", "LHEE", "Sub01:LTOE", "C7", "IJ"};
+  const std::vector<std::string> pig = {"RSHO", "ROFF", "RELB", "RWRI",       "LSHO", "LELB",
+                                        "LWRI", "RASI", "LASI", "VSAC",       "RTHI", "RKNE",
+                                        "RSHA", "RANK", "RHEE", "RTOE",       "LTHI", "LKNE",
+                                        "LSHA", "LANK", "LHEE", "Sub01:LTOE", "C7",   "IJ"};
   const Trial pt = trialWithLabels(pig);
   EXPECT_EQ(chooseMarkerSet(pt).name, "PlugInGait");
   EXPECT_TRUE(missingLandmarks(pt, builtinMarkerSet("PlugInGait")).empty());
@@ -411,8 +417,8 @@ TEST(MarkerSets, BuiltinsParseAndChooseByLabels) {
 
 TEST(MarkerSets, MissingLandmarksAreNamed) {
   const Trial t = trialWithLabels({"R.ASIS", "L.ASIS", "R.PSIS", "L.PSIS", "R.GTR", "R.Knee",
-                                   "R.HF", "R.TT", "R.Ankle", "R.MT1", "R.MT5", "L.GTR",
-                                   "L.Knee", "L.TT", "L.Ankle", "L.Heel", "L.MT1"});
+                                   "R.HF", "R.TT", "R.Ankle", "R.MT1", "R.MT5", "L.GTR", "L.Knee",
+                                   "L.TT", "L.Ankle", "L.Heel", "L.MT1"});
   try {
     chooseMarkerSet(t);
     FAIL();

@@ -18,16 +18,16 @@
 #include "exo/markerset.hpp"
 #include "exo/signal.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,8 +41,7 @@ constexpr double kRad2Deg = 180.0 / std::numbers::pi;
 
 // Strides of one leg from the events stage: plate contacts on the raw trial (native plate
 // rate), Zeni events on the filtered heel/toe and mid-PSIS tracks, combined (bias-corrected).
-std::vector<Stride> stridesOf(const Trial& raw, const Trial& filtered, Side side,
-                              double* icBias) {
+std::vector<Stride> stridesOf(const Trial& raw, const Trial& filtered, Side side, double* icBias) {
   const MarkerSet& set = builtinMarkerSet("WBDS");
   const ResolvedMarkers m = resolveMarkers(filtered, set);
   Feet feet;
@@ -177,15 +176,15 @@ SubjectInfo findSubject(const std::vector<SubjectInfo>& all, int id) {
 TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
   const auto subjects = readSubjectsCsv(kData + "/wbds/subjects.csv");
   const char* joints[3] = {"Hip", "Knee", "Ankle"};
-  std::printf("\nWBDS marker-driven sagittal angles vs the dataset's ang curves (mean of the\n"
-              "trial's strides from the events stage: plate IC, else bias-corrected Zeni 2008):\n"
-              "r and RMS difference (deg)\n");
+  std::printf(
+      "\nWBDS marker-driven sagittal angles vs the dataset's ang curves (mean of the\n"
+      "trial's strides from the events stage: plate IC, else bias-corrected Zeni 2008):\n"
+      "r and RMS difference (deg)\n");
   std::printf("subj side strides |  hip r   RMS |  knee r  RMS | ankle r  RMS\n");
   double sumR[2][3] = {}, sumRms[2][3] = {};
   for (int id : kSubjects) {
     const std::string base = kData + "/wbds/WBDS" + std::to_string(id);
-    const Trial raw =
-        usableRaw(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
+    const Trial raw = usableRaw(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
     const Trial trial = filterTrial(raw);
     const SubjectInfo subj = findSubject(subjects, id);
     const MarkerSet& set = chooseMarkerSet(trial);
@@ -206,8 +205,8 @@ TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
       for (int j = 0; j < 3; ++j) {
         const Eigen::VectorXd ours =
             strideMean(k.jointAngles[s][j], 0, k, strideList, &strides) * kRad2Deg;
-        ASSERT_EQ(ours.size(), 101) << "subject " << id << " " << sideName(side)
-                                    << ": no complete stride";
+        ASSERT_EQ(ours.size(), 101)
+            << "subject " << id << " " << sideName(side) << ": no complete stride";
         const std::string colName = std::string(1, sideLetter(side)) + joints[j] + "AngleZ";
         const int c = ang.column(colName);
         ASSERT_GE(c, 0) << colName;
@@ -241,7 +240,8 @@ TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
 
 TEST(BodyWbds, LateralOffsetNoteAndPlausibleGeometry) {
   const std::string base = kData + "/wbds/WBDS27";
-  const Trial trial = filterTrial(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
+  const Trial trial =
+      filterTrial(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
   const auto subjects = readSubjectsCsv(kData + "/wbds/subjects.csv");
   const SubjectInfo subj = findSubject(subjects, 27);
   const Kinematics k = computeKinematics(trial, chooseMarkerSet(trial), subj);
@@ -346,12 +346,14 @@ TEST(BodyPlugInGait, BmclabGaitC3d) {
   subj.mass = 70;
   const Kinematics k = computeKinematics(trial, set, subj);
   bool medial = false;
-  for (const auto& n : k.notes) medial = medial || n.find("medial markers of the trial") != std::string::npos;
+  for (const auto& n : k.notes)
+    medial = medial || n.find("medial markers of the trial") != std::string::npos;
   EXPECT_TRUE(medial);
   for (int s = 0; s < 2; ++s) {
     double kmax = -1e9, amin = 1e9, amax = -1e9;
     for (int f = 0; f < k.frameCount; ++f) {
-      const double kn = k.jointAngles[s][1](f, 0) * kRad2Deg, an = k.jointAngles[s][2](f, 0) * kRad2Deg;
+      const double kn = k.jointAngles[s][1](f, 0) * kRad2Deg,
+                   an = k.jointAngles[s][2](f, 0) * kRad2Deg;
       if (!std::isfinite(kn) || !std::isfinite(an)) continue;
       kmax = std::max(kmax, kn);
       amin = std::min(amin, an);

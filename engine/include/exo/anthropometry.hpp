@@ -75,10 +75,10 @@ struct SegmentLengths {
   std::array<double, 2> foot{};   ///< m, length the foot table refers to (heel–toe tip)
   std::array<Vec3, 2> heel{Vec3::Zero(), Vec3::Zero()};  ///< heel in the foot frame (m)
   std::array<Vec3, 2> toe{Vec3::Zero(), Vec3::Zero()};   ///< toe in the foot frame (m)
-  double pelvisWidth = 0;    ///< m, inter-ASIS
-  double pelvisDepth = 0;    ///< m, mid-ASIS to mid-PSIS
-  double pelvisLength = 0;   ///< m, the length the pelvis table row refers to
-  std::string source;        ///< "height" or "trial <name>"
+  double pelvisWidth = 0;                                ///< m, inter-ASIS
+  double pelvisDepth = 0;                                ///< m, mid-ASIS to mid-PSIS
+  double pelvisLength = 0;  ///< m, the length the pelvis table row refers to
+  std::string source;       ///< "height" or "trial <name>"
 };
 
 /// Lengths from height alone (Paper I Table 1 case). Throws InputError if height is not a

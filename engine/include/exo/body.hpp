@@ -45,11 +45,11 @@ inline constexpr double kAnkleWidthPerHeight = 0.053;
 
 /// Knee and ankle centres measured on a static (calibration) trial, in the technical frames.
 struct StaticCalibration {
-  std::string source;                   ///< static trial name
-  std::array<Vec3, 2> kneeInThigh{};    ///< KJC in the thigh technical frame (m), [side]
-  std::array<Vec3, 2> ankleInShank{};   ///< AJC in the shank technical frame (m), [side]
-  std::array<double, 2> kneeWidth{};    ///< m, lateral–medial marker distance
-  std::array<double, 2> ankleWidth{};   ///< m
+  std::string source;                  ///< static trial name
+  std::array<Vec3, 2> kneeInThigh{};   ///< KJC in the thigh technical frame (m), [side]
+  std::array<Vec3, 2> ankleInShank{};  ///< AJC in the shank technical frame (m), [side]
+  std::array<double, 2> kneeWidth{};   ///< m, lateral–medial marker distance
+  std::array<double, 2> ankleWidth{};  ///< m
 };
 
 struct BodyOptions {

@@ -7,11 +7,19 @@
 namespace exo {
 namespace {
 
-Eigen::Matrix3d rotX(double t) { return Eigen::AngleAxisd(t, Vec3::UnitX()).toRotationMatrix(); }
-Eigen::Matrix3d rotY(double t) { return Eigen::AngleAxisd(t, Vec3::UnitY()).toRotationMatrix(); }
-Eigen::Matrix3d rotZ(double t) { return Eigen::AngleAxisd(t, Vec3::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d rotX(double t) {
+  return Eigen::AngleAxisd(t, Vec3::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d rotY(double t) {
+  return Eigen::AngleAxisd(t, Vec3::UnitY()).toRotationMatrix();
+}
+Eigen::Matrix3d rotZ(double t) {
+  return Eigen::AngleAxisd(t, Vec3::UnitZ()).toRotationMatrix();
+}
 
-double clampedAsin(double v) { return std::asin(std::clamp(v, -1.0, 1.0)); }
+double clampedAsin(double v) {
+  return std::asin(std::clamp(v, -1.0, 1.0));
+}
 
 // Signs mapping Cardan (a, b, c) to clinical angles.
 Vec3 clinicalSigns(Joint joint, Side side) {

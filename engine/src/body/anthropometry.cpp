@@ -34,17 +34,20 @@ struct WinterRow {
   const char* dist;
 };
 constexpr WinterRow kWinter[4] = {
-    {0.142, 0.105, NAN, "L4L5", "GTR"},  // Pelvis: Winter gives no radius of gyration
-    {0.100, 0.433, 0.323, "GTR", "KJC"},   // Thigh
+    {0.142, 0.105, NAN, "L4L5", "GTR"},     // Pelvis: Winter gives no radius of gyration
+    {0.100, 0.433, 0.323, "GTR", "KJC"},    // Thigh
     {0.0465, 0.433, 0.302, "KJC", "MMAL"},  // Leg (shank)
     {0.0145, 0.50, 0.475, "LMAL", "MT2"},   // Foot
 };
 
 double bySex(const double v[2], Sex sex) {
   switch (sex) {
-    case Sex::Female: return v[0];
-    case Sex::Male: return v[1];
-    case Sex::Unknown: break;
+    case Sex::Female:
+      return v[0];
+    case Sex::Male:
+      return v[1];
+    case Sex::Unknown:
+      break;
   }
   return 0.5 * (v[0] + v[1]);
 }
@@ -104,15 +107,22 @@ const char* bspName(BspTable table) {
 double pelvisLengthPerHeight(Sex sex) {
   const double f = 181.5 / 1735.0, m = 145.7 / 1741.0;
   switch (sex) {
-    case Sex::Female: return f;
-    case Sex::Male: return m;
-    case Sex::Unknown: break;
+    case Sex::Female:
+      return f;
+    case Sex::Male:
+      return m;
+    case Sex::Unknown:
+      break;
   }
   return 0.5 * (f + m);
 }
 
-Vec3 defaultHeelInFoot(double footLength) { return {-0.2 * footLength, -0.12 * footLength, 0}; }
-Vec3 defaultToeInFoot(double footLength) { return {0.8 * footLength, -0.12 * footLength, 0}; }
+Vec3 defaultHeelInFoot(double footLength) {
+  return {-0.2 * footLength, -0.12 * footLength, 0};
+}
+Vec3 defaultToeInFoot(double footLength) {
+  return {0.8 * footLength, -0.12 * footLength, 0};
+}
 
 SegmentLengths segmentLengthsFromHeight(double height, Sex sex) {
   requirePositive(height, "height", "subject");
@@ -151,8 +161,10 @@ SegmentLengths segmentLengthsFromKinematics(const Kinematics& kin, const Subject
     int n = 0;
     for (std::size_t f = 0; f < foot.R.size(); ++f) {
       const Vec3 o = foot.origin.row(static_cast<Eigen::Index>(f)).transpose();
-      const Vec3 hh = foot.R[f].transpose() * (leg.heel.row(static_cast<Eigen::Index>(f)).transpose() - o);
-      const Vec3 tt = foot.R[f].transpose() * (leg.toe.row(static_cast<Eigen::Index>(f)).transpose() - o);
+      const Vec3 hh =
+          foot.R[f].transpose() * (leg.heel.row(static_cast<Eigen::Index>(f)).transpose() - o);
+      const Vec3 tt =
+          foot.R[f].transpose() * (leg.toe.row(static_cast<Eigen::Index>(f)).transpose() - o);
       if (!hh.allFinite() || !tt.allFinite()) continue;
       h += hh;
       t += tt;
@@ -180,8 +192,8 @@ BodyModel buildBodyModel(const SubjectInfo& subject, const SegmentLengths& L, Bs
     seg.length = length;
     seg.com = com;
     const double kx = r.rgX * length, ky = r.rgY * length, kz = r.rgZ * length;
-    seg.inertia = Eigen::Vector3d(seg.mass * kx * kx, seg.mass * ky * ky, seg.mass * kz * kz)
-                      .asDiagonal();
+    seg.inertia =
+        Eigen::Vector3d(seg.mass * kx * kx, seg.mass * ky * ky, seg.mass * kz * kz).asDiagonal();
   };
   const std::string who = subject.id.empty() ? "subject" : subject.id;
   requirePositive(L.pelvisWidth, "pelvis width", who);

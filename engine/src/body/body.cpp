@@ -15,12 +15,18 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Mat3 = Eigen::Matrix3d;
 
-std::string trialFile(const Trial& t) { return t.files.empty() ? t.name : t.files.front(); }
+std::string trialFile(const Trial& t) {
+  return t.files.empty() ? t.name : t.files.front();
+}
 
-Vec3 row(const Track& t, int f) { return t.row(f).transpose(); }
+Vec3 row(const Track& t, int f) {
+  return t.row(f).transpose();
+}
 
 // Unit vector of v orthogonal to unit u.
-Vec3 orthoUnit(const Vec3& v, const Vec3& u) { return (v - v.dot(u) * u).normalized(); }
+Vec3 orthoUnit(const Vec3& v, const Vec3& u) {
+  return (v - v.dot(u) * u).normalized();
+}
 
 // Frame from origin o and points: e1 = unit(p1 − o), e3 = unit(e1 × (p2 − o)), e2 = e3 × e1.
 Mat3 technicalFrame(const Vec3& o, const Vec3& p1, const Vec3& p2) {
@@ -74,8 +80,8 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
     std::string labels;
     for (const auto& name : {"RASI", "RKNE", "RANK"}) {
       const auto it = set.landmarks.find(name);
-      if (it != set.landmarks.end()) labels += std::string(labels.empty() ? "" : ", ") + name +
-                                               "=" + it->second.front();
+      if (it != set.landmarks.end())
+        labels += std::string(labels.empty() ? "" : ", ") + name + "=" + it->second.front();
     }
     throw InputError({trialFile(trial), -1, -1, -1, "markers"},
                      "trial lacks landmarks " + list + " of marker set '" + set.name + "' (" +
@@ -105,7 +111,6 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
       if (!g.shankRef && get(p + n)) {
         g.shankRef = get(p + n);
         g.shankRefName = p + n;
-
       }
     {
       std::vector<const Track*> c;
@@ -155,7 +160,9 @@ Vec3 toeOf(const Landmarks::Leg& g, int f) {
   return g.mt1 ? Vec3(0.5 * (row(*g.mt1, f) + row(*g.mt5, f))) : row(*g.toe, f);
 }
 
-Vec3 footToe(const Landmarks::Leg& g, int f) { return toeOf(g, f); }
+Vec3 footToe(const Landmarks::Leg& g, int f) {
+  return toeOf(g, f);
+}
 
 // Mean pelvis width / depth over the finite frames.
 std::pair<double, double> pelvisSize(const Landmarks& L, int frames) {
@@ -172,7 +179,9 @@ std::pair<double, double> pelvisSize(const Landmarks& L, int frames) {
   return {w / n, d / n};
 }
 
-double sideSign(Side side) { return side == Side::Right ? 1.0 : -1.0; }
+double sideSign(Side side) {
+  return side == Side::Right ? 1.0 : -1.0;
+}
 
 // Lateral direction at the knee, orthogonal to the thigh axis u: away from the greater
 // trochanter (a lateral landmark) when there is one; otherwise the pelvis's medio-lateral axis
@@ -213,8 +222,7 @@ Vec3 offsetCentre(const Vec3& proximal, const Vec3& lateral, double width, LatFn
   return c;
 }
 
-Mat3 segmentFrame(const Vec3& proximal, const Vec3& distal, const Vec3& lateralMarker,
-                  Side side) {
+Mat3 segmentFrame(const Vec3& proximal, const Vec3& distal, const Vec3& lateralMarker, Side side) {
   const Vec3 y = (proximal - distal).normalized();
   Vec3 z = orthoUnit(lateralMarker - distal, y);
   if (side == Side::Left) z = -z;
@@ -255,7 +263,8 @@ void finishAngles(Kinematics& k) {
   const int n = k.frameCount;
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);
-    const SegmentId th = legSegment(side, LegSegment::Thigh), sh = legSegment(side, LegSegment::Shank),
+    const SegmentId th = legSegment(side, LegSegment::Thigh),
+                    sh = legSegment(side, LegSegment::Shank),
                     ft = legSegment(side, LegSegment::Foot);
     const std::array<std::pair<SegmentId, SegmentId>, 3> pairs = {
         std::pair{SegmentId::Pelvis, th}, std::pair{th, sh}, std::pair{sh, ft}};
@@ -406,10 +415,9 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
       if (defK || defA) requireHeight(subject, "default joint widths");
       kw[s] = defK ? kKneeWidthPerHeight * subject.height : opt.kneeWidth[s];
       aw[s] = defA ? kAnkleWidthPerHeight * subject.height : opt.ankleWidth[s];
-      os << "lateral markers offset medially by half the joint width: knee width "
-         << kw[s] * 1000 << " mm" << (defK ? " (default 0.078 H)" : "") << ", ankle width "
-         << aw[s] * 1000 << " mm" << (defA ? " (default 0.053 H)" : "")
-         << "; medial direction "
+      os << "lateral markers offset medially by half the joint width: knee width " << kw[s] * 1000
+         << " mm" << (defK ? " (default 0.078 H)" : "") << ", ankle width " << aw[s] * 1000 << " mm"
+         << (defA ? " (default 0.053 H)" : "") << "; medial direction "
          << (g.thighRefIsGtr ? "away from " + g.thighRefName : std::string("along the pelvis axis"))
          << " (knee) and "
          << (g.shankRefName.ends_with("TT")   ? "from " + g.shankRefName + " (anterior)"
@@ -461,13 +469,11 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
           break;
         }
         case Method::Offset: {
-          kjc = offsetCentre(hjc, kne, kw[s], [&](const Vec3& u) {
-            return kneeLateral(g, hjc, tref, u, Rp, side);
-          });
+          kjc = offsetCentre(hjc, kne, kw[s],
+                             [&](const Vec3& u) { return kneeLateral(g, hjc, tref, u, Rp, side); });
           const Mat3 Rt = segmentFrame(hjc, kjc, kne, side);
-          ajc = offsetCentre(kjc, ank, aw[s], [&](const Vec3& u) {
-            return ankleLateral(g, f, kjc, u, side, Rt);
-          });
+          ajc = offsetCentre(kjc, ank, aw[s],
+                             [&](const Vec3& u) { return ankleLateral(g, f, kjc, u, side, Rt); });
           break;
         }
       }
@@ -526,7 +532,9 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
       Vec3 ajc = row(leg.ankle, f);
       if (method[s] == Method::Offset)
         ajc = offsetCentre(kjcS, ank, aw[s], [&](const Vec3& u) {
-          return ankleLateral(g, f, kjcS, u, side, k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].R[f]);
+          return ankleLateral(
+              g, f, kjcS, u, side,
+              k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].R[f]);
         });
       leg.ankle.row(f) = ajc.transpose();
       S.R[f] = segmentFrame(kjcS, ajc, ank, side);
@@ -571,18 +579,19 @@ Kinematics poseFromAngles(const AngleSeries& a, const SegmentLengths& L, const P
   for (int s = 0; s < 2; ++s)
     for (int j = 0; j < kJointCount; ++j)
       if (a.joints[s][j].rows() != n)
-        throw InputError({who, -1, -1, -1,
-                          std::string(sideName(static_cast<Side>(s))) + " " +
-                              jointName(static_cast<Joint>(j))},
-                         "has " + std::to_string(a.joints[s][j].rows()) + " frames, pelvis has " +
-                             std::to_string(n));
+        throw InputError(
+            {who, -1, -1, -1,
+             std::string(sideName(static_cast<Side>(s))) + " " + jointName(static_cast<Joint>(j))},
+            "has " + std::to_string(a.joints[s][j].rows()) + " frames, pelvis has " +
+                std::to_string(n));
   const double pw = opt.pelvisWidth > 0 ? opt.pelvisWidth : L.pelvisWidth;
   const double pd = opt.pelvisDepth > 0 ? opt.pelvisDepth : L.pelvisDepth;
   if (!(pw > 0) || !(pd > 0))
     throw InputError({who, -1, -1, -1, "pelvis width"}, "pelvis width/depth must be positive");
   for (int s = 0; s < 2; ++s)
     if (!(L.thigh[s] > 0) || !(L.shank[s] > 0))
-      throw InputError({who, -1, -1, -1, "segment lengths"}, "thigh/shank lengths must be positive");
+      throw InputError({who, -1, -1, -1, "segment lengths"},
+                       "thigh/shank lengths must be positive");
 
   Kinematics k;
   k.source = KinematicSource::AngleDriven;
@@ -594,10 +603,10 @@ Kinematics poseFromAngles(const AngleSeries& a, const SegmentLengths& L, const P
   k.pelvisDepth = pd;
   {
     std::ostringstream os;
-    os << "angle-driven skeleton: segment lengths from " << L.source << "; pelvis PW "
-       << pw * 1000 << " mm, PD " << pd * 1000
-       << " mm; hip centres by Harrington 2007; pelvis moves forward at a constant "
-       << opt.speed << " m/s"
+    os << "angle-driven skeleton: segment lengths from " << L.source << "; pelvis PW " << pw * 1000
+       << " mm, PD " << pd * 1000
+       << " mm; hip centres by Harrington 2007; pelvis moves forward at a constant " << opt.speed
+       << " m/s"
        << (opt.footOnFloor ? ", height set so the lowest heel/toe touches the floor (Y = 0)"
                            : ", at constant height");
     k.notes.push_back(os.str());

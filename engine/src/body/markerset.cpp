@@ -13,15 +13,14 @@
 namespace exo {
 namespace {
 
-const std::vector<std::string> kLegLandmarks = {"GTR", "THI", "KNE", "KNM", "HF",  "TT",  "TIB",
+const std::vector<std::string> kLegLandmarks = {"GTR", "THI", "KNE", "KNM", "HF",  "TT", "TIB",
                                                 "ANK", "MED", "HEE", "MT1", "MT5", "TOE"};
 
 // Required landmarks as alternatives: each inner vector is one option (all of its names
 // needed); one option of each group must be present.
 using Requirement = std::vector<std::vector<std::string>>;
 std::vector<Requirement> requirements() {
-  std::vector<Requirement> req = {
-      {{"RASI"}}, {{"LASI"}}, {{"RPSI", "LPSI"}, {"SACR"}}};
+  std::vector<Requirement> req = {{{"RASI"}}, {{"LASI"}}, {{"RPSI", "LPSI"}, {"SACR"}}};
   for (const char* s : {"R", "L"}) {
     const std::string p = s;
     req.push_back({{p + "KNE"}});
@@ -85,7 +84,8 @@ MarkerSet parseMarkerSet(const std::string& text, const std::string& origin) {
     throw InputError({origin, -1, -1, static_cast<std::int64_t>(e.byte), ""},
                      std::string("not valid JSON: ") + e.what());
   }
-  if (!j.is_object()) throw InputError({origin, -1, -1, -1, ""}, "marker set must be a JSON object");
+  if (!j.is_object())
+    throw InputError({origin, -1, -1, -1, ""}, "marker set must be a JSON object");
   MarkerSet set;
   set.origin = origin;
   if (!j.contains("name") || !j["name"].is_string())
@@ -116,8 +116,8 @@ MarkerSet parseMarkerSet(const std::string& text, const std::string& origin) {
       throw InputError({origin, -1, -1, -1, "landmarks." + key},
                        "must be a label string or an array of label strings");
     }
-    if (labels.empty() || std::any_of(labels.begin(), labels.end(),
-                                      [](const std::string& l) { return l.empty(); }))
+    if (labels.empty() ||
+        std::any_of(labels.begin(), labels.end(), [](const std::string& l) { return l.empty(); }))
       throw InputError({origin, -1, -1, -1, "landmarks." + key}, "empty label");
     set.landmarks[key] = std::move(labels);
   }
@@ -158,8 +158,8 @@ const MarkerSet& builtinMarkerSet(const std::string& name) {
     if (s.name == name) return s;
     names += (names.empty() ? "" : ", ") + s.name;
   }
-  throw InputError({"marker set", -1, -1, -1, name}, "no built-in marker set of that name (" +
-                                                         names + ")");
+  throw InputError({"marker set", -1, -1, -1, name},
+                   "no built-in marker set of that name (" + names + ")");
 }
 
 const Marker* ResolvedMarkers::find(const std::string& landmark) const {
