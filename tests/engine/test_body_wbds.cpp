@@ -88,54 +88,6 @@ double rms(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
 }
 
-// Minimal TRC reader for this test (the io stage's readTrc is tested separately): mm → m,
-// the file's axes kept (the Rajagopal walk is already X forward, Y up, Z right; the static
-// trial's orientation does not matter to the calibration, which works in technical frames).
-Trial readTrcForTest(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::string line;
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r')) line.pop_back();
-    lines.push_back(line);
-  }
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, '\t')) f.push_back(x);
-    return f;
-  };
-  Trial t;
-  t.name = path.substr(path.find_last_of('/') + 1);
-  t.files = {path};
-  t.markerRate = std::stod(split(lines[2])[0]);
-  const auto names = split(lines[3]);
-  std::vector<std::string> labels;
-  for (std::size_t i = 2; i < names.size(); ++i)
-    if (!names[i].empty() && names[i] != " ") labels.push_back(names[i]);
-  std::vector<std::vector<double>> rows;
-  for (std::size_t i = 5; i < lines.size(); ++i) {
-    const auto f = split(lines[i]);
-    if (f.size() < 2 + 3 * labels.size()) continue;
-    std::vector<double> r;
-    for (std::size_t c = 2; c < 2 + 3 * labels.size(); ++c)
-      r.push_back(f[c].empty() ? std::nan("") : std::stod(f[c]) / 1000.0);
-    rows.push_back(r);
-  }
-  t.frameCount = static_cast<int>(rows.size());
-  for (std::size_t m = 0; m < labels.size(); ++m) {
-    Marker mk;
-    mk.label = labels[m];
-    mk.xyz.resize(t.frameCount, 3);
-    for (int f = 0; f < t.frameCount; ++f)
-      for (int c = 0; c < 3; ++c) mk.xyz(f, c) = rows[static_cast<std::size_t>(f)][3 * m + c];
-    t.markers.push_back(mk);
-  }
-  return t;
-}
-
 // The raw trial, cut before a marker gap longer than the fill limit when that gap lies in the
 // last 10 % of the trial (WBDS33: L.TT frames 480–492 of 497) — filterTrial refuses it.
 Trial usableRaw(Trial raw) {
@@ -302,8 +254,8 @@ TEST(BodyWbds, AngleDrivenFromAngCurves) {
 
 TEST(BodyRajagopal, StaticCalibrationAndWalk) {
   const std::string dir = kData + "/opensim-rajagopal/";
-  const Trial st = readTrcForTest(dir + "static_walk_1.trc");
-  const Trial walk = filterTrial(readTrcForTest(dir + "motion_capture_walk.trc"));
+  const Trial st = readTrc(dir + "static_walk_1.trc");
+  const Trial walk = filterTrial(readTrc(dir + "motion_capture_walk.trc"));
   const MarkerSet& set = chooseMarkerSet(walk);
   EXPECT_EQ(set.name, "OpenSimRajagopal");
   SubjectInfo subj;
