@@ -18,16 +18,16 @@
 #include "exo/markerset.hpp"
 #include "exo/signal.hpp"
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,8 +41,7 @@ constexpr double kRad2Deg = 180.0 / std::numbers::pi;
 
 // Strides of one leg from the events stage: plate contacts on the raw trial (native plate
 // rate), Zeni events on the filtered heel/toe and mid-PSIS tracks, combined (bias-corrected).
-std::vector<Stride> stridesOf(const Trial& raw, const Trial& filtered, Side side,
-                              double* icBias) {
+std::vector<Stride> stridesOf(const Trial& raw, const Trial& filtered, Side side, double* icBias) {
   const MarkerSet& set = builtinMarkerSet("WBDS");
   const ResolvedMarkers m = resolveMarkers(filtered, set);
   Feet feet;
@@ -89,54 +88,6 @@ double rms(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return std::sqrt((a - b).squaredNorm() / static_cast<double>(a.size()));
 }
 
-// Minimal TRC reader for this test (the io stage's readTrc is tested separately): mm → m,
-// the file's axes kept (the Rajagopal walk is already X forward, Y up, Z right; the static
-// trial's orientation does not matter to the calibration, which works in technical frames).
-Trial readTrcForTest(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::string line;
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r')) line.pop_back();
-    lines.push_back(line);
-  }
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, '\t')) f.push_back(x);
-    return f;
-  };
-  Trial t;
-  t.name = path.substr(path.find_last_of('/') + 1);
-  t.files = {path};
-  t.markerRate = std::stod(split(lines[2])[0]);
-  const auto names = split(lines[3]);
-  std::vector<std::string> labels;
-  for (std::size_t i = 2; i < names.size(); ++i)
-    if (!names[i].empty() && names[i] != " ") labels.push_back(names[i]);
-  std::vector<std::vector<double>> rows;
-  for (std::size_t i = 5; i < lines.size(); ++i) {
-    const auto f = split(lines[i]);
-    if (f.size() < 2 + 3 * labels.size()) continue;
-    std::vector<double> r;
-    for (std::size_t c = 2; c < 2 + 3 * labels.size(); ++c)
-      r.push_back(f[c].empty() ? std::nan("") : std::stod(f[c]) / 1000.0);
-    rows.push_back(r);
-  }
-  t.frameCount = static_cast<int>(rows.size());
-  for (std::size_t m = 0; m < labels.size(); ++m) {
-    Marker mk;
-    mk.label = labels[m];
-    mk.xyz.resize(t.frameCount, 3);
-    for (int f = 0; f < t.frameCount; ++f)
-      for (int c = 0; c < 3; ++c) mk.xyz(f, c) = rows[static_cast<std::size_t>(f)][3 * m + c];
-    t.markers.push_back(mk);
-  }
-  return t;
-}
-
 // The raw trial, cut before a marker gap longer than the fill limit when that gap lies in the
 // last 10 % of the trial (WBDS33: L.TT frames 480–492 of 497) — filterTrial refuses it.
 Trial usableRaw(Trial raw) {
@@ -177,15 +128,15 @@ SubjectInfo findSubject(const std::vector<SubjectInfo>& all, int id) {
 TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
   const auto subjects = readSubjectsCsv(kData + "/wbds/subjects.csv");
   const char* joints[3] = {"Hip", "Knee", "Ankle"};
-  std::printf("\nWBDS marker-driven sagittal angles vs the dataset's ang curves (mean of the\n"
-              "trial's strides from the events stage: plate IC, else bias-corrected Zeni 2008):\n"
-              "r and RMS difference (deg)\n");
+  std::printf(
+      "\nWBDS marker-driven sagittal angles vs the dataset's ang curves (mean of the\n"
+      "trial's strides from the events stage: plate IC, else bias-corrected Zeni 2008):\n"
+      "r and RMS difference (deg)\n");
   std::printf("subj side strides |  hip r   RMS |  knee r  RMS | ankle r  RMS\n");
   double sumR[2][3] = {}, sumRms[2][3] = {};
   for (int id : kSubjects) {
     const std::string base = kData + "/wbds/WBDS" + std::to_string(id);
-    const Trial raw =
-        usableRaw(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
+    const Trial raw = usableRaw(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
     const Trial trial = filterTrial(raw);
     const SubjectInfo subj = findSubject(subjects, id);
     const MarkerSet& set = chooseMarkerSet(trial);
@@ -206,8 +157,8 @@ TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
       for (int j = 0; j < 3; ++j) {
         const Eigen::VectorXd ours =
             strideMean(k.jointAngles[s][j], 0, k, strideList, &strides) * kRad2Deg;
-        ASSERT_EQ(ours.size(), 101) << "subject " << id << " " << sideName(side)
-                                    << ": no complete stride";
+        ASSERT_EQ(ours.size(), 101)
+            << "subject " << id << " " << sideName(side) << ": no complete stride";
         const std::string colName = std::string(1, sideLetter(side)) + joints[j] + "AngleZ";
         const int c = ang.column(colName);
         ASSERT_GE(c, 0) << colName;
@@ -241,7 +192,8 @@ TEST(BodyWbds, SagittalAnglesCorrelateWithDatasetCurves) {
 
 TEST(BodyWbds, LateralOffsetNoteAndPlausibleGeometry) {
   const std::string base = kData + "/wbds/WBDS27";
-  const Trial trial = filterTrial(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
+  const Trial trial =
+      filterTrial(readWbdsTrial(base + "walkO01Cmkr.txt", base + "walkO01Cgrf.txt"));
   const auto subjects = readSubjectsCsv(kData + "/wbds/subjects.csv");
   const SubjectInfo subj = findSubject(subjects, 27);
   const Kinematics k = computeKinematics(trial, chooseMarkerSet(trial), subj);
@@ -302,8 +254,8 @@ TEST(BodyWbds, AngleDrivenFromAngCurves) {
 
 TEST(BodyRajagopal, StaticCalibrationAndWalk) {
   const std::string dir = kData + "/opensim-rajagopal/";
-  const Trial st = readTrcForTest(dir + "static_walk_1.trc");
-  const Trial walk = filterTrial(readTrcForTest(dir + "motion_capture_walk.trc"));
+  const Trial st = readTrc(dir + "static_walk_1.trc");
+  const Trial walk = filterTrial(readTrc(dir + "motion_capture_walk.trc"));
   const MarkerSet& set = chooseMarkerSet(walk);
   EXPECT_EQ(set.name, "OpenSimRajagopal");
   SubjectInfo subj;
@@ -346,12 +298,14 @@ TEST(BodyPlugInGait, BmclabGaitC3d) {
   subj.mass = 70;
   const Kinematics k = computeKinematics(trial, set, subj);
   bool medial = false;
-  for (const auto& n : k.notes) medial = medial || n.find("medial markers of the trial") != std::string::npos;
+  for (const auto& n : k.notes)
+    medial = medial || n.find("medial markers of the trial") != std::string::npos;
   EXPECT_TRUE(medial);
   for (int s = 0; s < 2; ++s) {
     double kmax = -1e9, amin = 1e9, amax = -1e9;
     for (int f = 0; f < k.frameCount; ++f) {
-      const double kn = k.jointAngles[s][1](f, 0) * kRad2Deg, an = k.jointAngles[s][2](f, 0) * kRad2Deg;
+      const double kn = k.jointAngles[s][1](f, 0) * kRad2Deg,
+                   an = k.jointAngles[s][2](f, 0) * kRad2Deg;
       if (!std::isfinite(kn) || !std::isfinite(an)) continue;
       kmax = std::max(kmax, kn);
       amin = std::min(amin, an);
