@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "exo/c3d.hpp"
 #include "exo/error.hpp"
@@ -86,8 +86,8 @@ std::map<std::string, Listing> readListing() {
       std::size_t start = 0;
       while (l.labels.size() < n) {
         const std::size_t comma = rest.find(',', start);
-        l.labels.push_back(trim(rest.substr(start, comma == std::string::npos ? std::string::npos
-                                                                                : comma - start)));
+        l.labels.push_back(trim(
+            rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
         if (comma == std::string::npos) break;
         start = comma + 1;
       }
@@ -235,7 +235,9 @@ TEST_P(C3dReal, TrialPlatesAndFrame) {
   auto rawP = [&](int p) -> exo::Vec3 {
     return exo::Vec3(f.point(fr, p, 0), f.point(fr, p, 1), f.point(fr, p, 2)) * 1e-3;
   };
-  auto isbP = [&](int p) -> exo::Vec3 { return exo::Vec3(t.markers[std::size_t(p)].xyz.row(fr).transpose()); };
+  auto isbP = [&](int p) -> exo::Vec3 {
+    return exo::Vec3(t.markers[std::size_t(p)].xyz.row(fr).transpose());
+  };
   const exo::Vec3 r1 = rawP(valid[1]) - rawP(valid[0]), r2 = rawP(valid[2]) - rawP(valid[0]),
                   r3 = rawP(valid[3]) - rawP(valid[0]);
   const exo::Vec3 i1 = isbP(valid[1]) - isbP(valid[0]), i2 = isbP(valid[2]) - isbP(valid[0]),
@@ -297,6 +299,20 @@ TEST_P(C3dReal, TrialPlatesAndFrame) {
           std::abs(d.y()) < 0.01)
         ++inside;
     }
+    // Free moment: about the plate normal (vertical within the plates' < 1 deg tilt) and of
+    // physiological size (a few N·m).
+    double tzSum = 0;
+    int offAxis = 0;
+    for (Eigen::Index r = 0; r < p.force.rows(); ++r) {
+      if (p.force(r, 1) <= 50) continue;
+      tzSum += std::abs(p.freeMoment(r, 1));
+      const double side = std::hypot(p.freeMoment(r, 0), p.freeMoment(r, 2));
+      if (side > 0.017 * std::abs(p.freeMoment(r, 1)) + 1e-12) ++offAxis;
+    }
+    EXPECT_EQ(offAxis, 0) << p.name;
+    if (loaded > 0) {
+      EXPECT_LT(tzSum / loaded, 10.0) << p.name << ": mean |free moment| in N·m";
+    }
     const double frac = loaded ? double(inside) / loaded : 1.0;
     if (big > 0) {
       EXPECT_GT(fySum / big, 0.0) << p.name << ": vertical force must push up";
@@ -304,8 +320,9 @@ TEST_P(C3dReal, TrialPlatesAndFrame) {
     if (loaded > 0) {
       EXPECT_GE(frac, 0.95) << p.name;
     }
-    std::snprintf(buf, sizeof buf, " %s(type %d): %d contact(s), %d loaded rows, COP inside %.1f%%;",
-                  p.name.c_str(), p.type, contacts(p), loaded, 100 * frac);
+    std::snprintf(buf, sizeof buf,
+                  " %s(type %d): %d contact(s), %d loaded rows, COP inside %.1f%%;", p.name.c_str(),
+                  p.type, contacts(p), loaded, 100 * frac);
     table += buf;
   }
   std::printf("| %s | %d points | %d analog | %.0f / %.0f Hz | %zu plates |%s readC3d %.1f ms\n",
@@ -320,6 +337,37 @@ INSTANTIATE_TEST_SUITE_P(SharedData, C3dReal, ::testing::ValuesIn(kFiles),
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+/// The type-4 CAL_MATRIX is stored column by column (first index = output row): with that reading
+/// Gait.c3d gives COPs on the plates and small free moments; read transposed it does not.
+TEST(C3dRealPlates, GaitCalMatrixOrientation) {
+  exo::C3dFile f = exo::readC3dRaw(kData + "/bmclab/Gait.c3d");
+  auto meanTz = [](const exo::Trial& t, std::size_t plate) {
+    const exo::ForcePlate& p = t.plates[plate];
+    double s = 0;
+    int n = 0;
+    for (Eigen::Index r = 0; r < p.force.rows(); ++r)
+      if (p.force(r, 1) > 50) {
+        s += std::abs(p.freeMoment(r, 1));
+        ++n;
+      }
+    return n ? s / n : -1.0;
+  };
+  const exo::Trial good = exo::c3dToTrial(f);
+  EXPECT_LT(meanTz(good, 0), 5.0);
+  EXPECT_LT(meanTz(good, 1), 5.0);
+  for (auto& g : f.groups)
+    for (auto& p : g.parameters)
+      if (g.name == "FORCE_PLATFORM" && p.name == "CAL_MATRIX")
+        for (std::size_t k = 0; k < 2; ++k)
+          for (std::size_t i = 0; i < 6; ++i)
+            for (std::size_t j = i + 1; j < 6; ++j)
+              std::swap(p.values[k * 36 + i * 6 + j], p.values[k * 36 + j * 6 + i]);
+  const exo::Trial bad = exo::c3dToTrial(f);
+  // Transposed: plate 1 no longer pushes up at all, plate 2 shows an absurd free moment.
+  EXPECT_LT(meanTz(bad, 0), 0.0);
+  EXPECT_GT(meanTz(bad, 1), 20.0);
+}
 
 TEST(C3dRealEvents, QualisysEventLabels) {
   const exo::Trial t = exo::readC3d(kData + "/c3d/kt_Qualisys.c3d");
@@ -353,6 +401,7 @@ TEST(C3dRealEvents, HeaderEventSection) {
 
 TEST(C3dRealEvents, MissingFileIsInputError) {
   EXPECT_THROW((void)exo::readC3d(kData + "/c3d/does_not_exist.c3d"), exo::InputError);
+  EXPECT_THROW((void)exo::readC3d(kData + "/c3d"), exo::InputError);  // a directory
 }
 
 }  // namespace

@@ -36,8 +36,7 @@ Spec baseSpec() {
   s.setStrings("ANALOG", "UNITS", {"N", "N", "N", "Nmm", "Nmm", "Nmm", "V", "V"});
   s.setInt("FORCE_PLATFORM", "USED", 1);
   s.set("FORCE_PLATFORM", "TYPE", 2, {1}, {2});
-  s.set("FORCE_PLATFORM", "CORNERS", 4, {3, 4, 1},
-        {600, 400, 0, 0, 400, 0, 0, 0, 0, 600, 0, 0});
+  s.set("FORCE_PLATFORM", "CORNERS", 4, {3, 4, 1}, {600, 400, 0, 0, 400, 0, 0, 0, 0, 600, 0, 0});
   s.set("FORCE_PLATFORM", "ORIGIN", 4, {3, 1}, {0, 0, -40});
   s.set("FORCE_PLATFORM", "CHANNEL", 2, {6, 1}, {1, 2, 3, 4, 5, 6});
   return s;
@@ -151,8 +150,8 @@ TEST(C3dBad, AbsurdPointCount) {
   put16(c, 2, 4);
   const Spec s2 = baseSpec();
   (void)s2.build();
-  expectError("points_mismatch.c3d", c, "POINT:USED",
-              std::int64_t(s2.dataOffset.at("POINT:USED")), raw);
+  expectError("points_mismatch.c3d", c, "POINT:USED", std::int64_t(s2.dataOffset.at("POINT:USED")),
+              raw);
 }
 
 TEST(C3dBad, AbsurdFrameAndAnalogCounts) {
@@ -264,8 +263,8 @@ TEST(C3dBad, MissingAnalogScalesAndBadUnits) {
   Spec u = baseSpec();
   u.setStrings("POINT", "UNITS", {"furlong"});
   (void)u.build();
-  expectError("units.c3d", u.build(), "POINT:UNITS",
-              std::int64_t(u.dataOffset.at("POINT:UNITS")), trial);
+  expectError("units.c3d", u.build(), "POINT:UNITS", std::int64_t(u.dataOffset.at("POINT:UNITS")),
+              trial);
   Spec d = baseSpec();
   d.set("FORCE_PLATFORM", "CORNERS", 4, {3, 4, 1}, std::vector<double>(12, 0.0));
   (void)d.build();
@@ -315,8 +314,8 @@ TEST(C3dBad, TruncationsAndCorruptionsNeverCrash) {
         const int flips = 1 + int(rng() % 4);
         for (int k = 0; k < flips; ++k) {
           // Mostly the header and parameter section, where the structure lives.
-          const std::size_t at = rng() % 2 ? rng() % std::min<std::size_t>(1536, b.size())
-                                           : rng() % b.size();
+          const std::size_t at =
+              rng() % 2 ? rng() % std::min<std::size_t>(1536, b.size()) : rng() % b.size();
           b[at] = static_cast<std::uint8_t>(rng());
         }
         attempt(b);

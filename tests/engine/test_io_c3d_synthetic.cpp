@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "exo/c3d.hpp"
 #include "exo/error.hpp"
@@ -17,7 +17,9 @@ using exo::C3dProcessor;
 
 namespace {
 
-double asFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+double asFloat(double v) {
+  return static_cast<double>(static_cast<float>(v));
+}
 
 struct Case {
   C3dProcessor proc;
@@ -55,8 +57,8 @@ Spec roundTripSpec(const Case& c) {
     for (int ch = 0; ch < s.channels; ++ch)
       s.analogData.push_back(c.floatStorage ? 1.5 * r - 0.333 * ch + 1e-3 * r * ch
                                             : (r * 97 - ch * 1500 + 300));
-  s.standardParams({"RASI", "LASI", "SACR"}, {"Fx1", "Fy1", "EMG1", "EMG2"},
-                   {0.1, -2.5, 1e-3, 3.0}, {0, 12, -7, 2048}, 0.5);
+  s.standardParams({"RASI", "LASI", "SACR"}, {"Fx1", "Fy1", "EMG1", "EMG2"}, {0.1, -2.5, 1e-3, 3.0},
+                   {0, 12, -7, 2048}, 0.5);
   s.set("TEST", "FLOATS", 4, {2, 3}, {1.5e-3, -7.25e5, 3.14159265, 0.0, -1e-20, 6.02e23});
   s.set("TEST", "INTS", 2, {4}, {-32768, -1, 0, 32767});
   s.set("TEST", "BYTES", 1, {3}, {-128, 0, 127});
@@ -143,14 +145,12 @@ TEST_P(C3dRoundTrip, ReadsBackExactly) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFormats, C3dRoundTrip,
-                         ::testing::Values(Case{C3dProcessor::Intel, false},
-                                           Case{C3dProcessor::Intel, true},
-                                           Case{C3dProcessor::Dec, false},
-                                           Case{C3dProcessor::Dec, true},
-                                           Case{C3dProcessor::Mips, false},
-                                           Case{C3dProcessor::Mips, true}),
-                         [](const ::testing::TestParamInfo<Case>& i) { return caseName(i.param); });
+INSTANTIATE_TEST_SUITE_P(
+    AllFormats, C3dRoundTrip,
+    ::testing::Values(Case{C3dProcessor::Intel, false}, Case{C3dProcessor::Intel, true},
+                      Case{C3dProcessor::Dec, false}, Case{C3dProcessor::Dec, true},
+                      Case{C3dProcessor::Mips, false}, Case{C3dProcessor::Mips, true}),
+    [](const ::testing::TestParamInfo<Case>& i) { return caseName(i.param); });
 
 TEST(C3dRoundTrip, DecFloatBitPatternsMatchVaxDefinition) {
   // Known VAX F patterns (word 1 = sign|exponent|high fraction, word 2 = low fraction):
@@ -178,7 +178,8 @@ TEST(C3dRoundTrip, UnsignedAnalogFormat) {
                                      (asFloat(sc[std::size_t(ch)]) * asFloat(0.5)));
 }
 
-// --- Trial conversion ------------------------------------------------------------------------------
+// --- Trial conversion
+// ------------------------------------------------------------------------------
 
 /// Z-up lab; the subject walks along lab −Y; markers in mm (float storage).
 TEST(C3dTrial, UnitsRotationInvalidAndHeaderEvents) {
@@ -270,15 +271,15 @@ class C3dPlate : public ::testing::TestWithParam<int> {};
 TEST_P(C3dPlate, KnownLoadGivesForceCopAndFreeMoment) {
   const int type = GetParam();
   const Eigen::Matrix3d A = plateAxes();
-  const Eigen::Vector3d centre(1.0, 0.5, 0.0);   // m, lab
-  const double hx = 0.3, hy = 0.2;                // half sizes along plate x, y (m)
-  const Eigen::Vector3d origin(1.5, -2.0, -40.0); // mm: transducer origin → surface centre
-  const double a = 210, b = 350, az0 = -45;       // type 3 (mm)
+  const Eigen::Vector3d centre(1.0, 0.5, 0.0);     // m, lab
+  const double hx = 0.3, hy = 0.2;                 // half sizes along plate x, y (m)
+  const Eigen::Vector3d origin(1.5, -2.0, -40.0);  // mm: transducer origin → surface centre
+  const double a = 210, b = 350, az0 = -45;        // type 3 (mm)
   // Load on the body (lab): upward GRF, COP, free moment about the vertical.
   const Eigen::Vector3d G(40, -15, 700);
-  const double px = 0.12, py = -0.05;             // COP in plate axes rel. to centre (m)
-  const double T = 3.0;                           // N·m about lab +Z
-  const Eigen::Vector3d Fp = A.transpose() * G;   // channel forces (reaction on body)
+  const double px = 0.12, py = -0.05;            // COP in plate axes rel. to centre (m)
+  const double T = 3.0;                          // N·m about lab +Z
+  const Eigen::Vector3d Fp = A.transpose() * G;  // channel forces (reaction on body)
   const double Tzp = (A.transpose() * Eigen::Vector3d(0, 0, T))[2];
 
   Spec s;
@@ -360,8 +361,8 @@ TEST_P(C3dPlate, KnownLoadGivesForceCopAndFreeMoment) {
   }());
   s.set("FORCE_PLATFORM", "ZERO", 2, {2}, {0, 0});
 
-  const exo::Trial t = exo::readC3d(
-      c3dtest::writeFile(std::string("plate_type").append(std::to_string(type)).append(".c3d"), s.build()));
+  const exo::Trial t = exo::readC3d(c3dtest::writeFile(
+      std::string("plate_type").append(std::to_string(type)).append(".c3d"), s.build()));
   ASSERT_EQ(t.plates.size(), 1u);
   const exo::ForcePlate& fp = t.plates[0];
   EXPECT_EQ(fp.type, type);
@@ -388,6 +389,8 @@ TEST_P(C3dPlate, KnownLoadGivesForceCopAndFreeMoment) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Types, C3dPlate, ::testing::Values(1, 2, 3, 4),
-                         [](const ::testing::TestParamInfo<int>& i) { return std::string("type").append(std::to_string(i.param)); });
+                         [](const ::testing::TestParamInfo<int>& i) {
+                           return std::string("type").append(std::to_string(i.param));
+                         });
 
 }  // namespace

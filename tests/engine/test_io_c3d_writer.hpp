@@ -37,7 +37,9 @@ struct Encoder {
       b[at + 1] = static_cast<std::uint8_t>(u >> 8);
     }
   }
-  void u16(Bytes& b, std::size_t at, int v) const { i16(b, at, static_cast<std::int16_t>(v & 0xffff)); }
+  void u16(Bytes& b, std::size_t at, int v) const {
+    i16(b, at, static_cast<std::int16_t>(v & 0xffff));
+  }
   /// IEEE single → bytes; DEC: VAX F-floating (value = 0.1f × 2^(e−128), words swapped).
   void f32(Bytes& b, std::size_t at, double value) const {
     const float v = static_cast<float>(value);
@@ -68,10 +70,10 @@ struct Encoder {
 
 struct Param {
   std::string group, name;
-  int type = 2;                       ///< -1, 1, 2, 4
-  std::vector<int> dims;              ///< for char: dims[0] = string length
-  std::vector<std::string> strings;   ///< type -1
-  std::vector<double> numbers;        ///< types 1, 2, 4
+  int type = 2;                      ///< -1, 1, 2, 4
+  std::vector<int> dims;             ///< for char: dims[0] = string length
+  std::vector<std::string> strings;  ///< type -1
+  std::vector<double> numbers;       ///< types 1, 2, 4
   std::string description;
 };
 
@@ -79,10 +81,10 @@ struct Param {
 struct Spec {
   exo::C3dProcessor proc = exo::C3dProcessor::Intel;
   bool floatStorage = false;
-  double scale = 0.5;           ///< |POINT:SCALE|
+  double scale = 0.5;  ///< |POINT:SCALE|
   int points = 0;
   int channels = 0;
-  int spf = 0;                  ///< analog samples per frame
+  int spf = 0;  ///< analog samples per frame
   int frames = 0;
   int firstFrame = 1;
   double rate = 100;
@@ -114,9 +116,7 @@ struct Spec {
     return params.back();
   }
   void setInt(const std::string& g, const std::string& n, int v) { set(g, n, 2, {}, {double(v)}); }
-  void setFloat(const std::string& g, const std::string& n, double v) {
-    set(g, n, 4, {}, {v});
-  }
+  void setFloat(const std::string& g, const std::string& n, double v) { set(g, n, 4, {}, {v}); }
   void setStrings(const std::string& g, const std::string& n, const std::vector<std::string>& s) {
     std::size_t len = 1;
     for (const auto& x : s) len = std::max(len, x.size());
@@ -150,8 +150,8 @@ struct Spec {
       sec.push_back(0);  // description length
     }
     for (const auto& p : params) {
-      const int gid = int(std::find(groupNames.begin(), groupNames.end(), p.group) -
-                          groupNames.begin()) + 1;
+      const int gid =
+          int(std::find(groupNames.begin(), groupNames.end(), p.group) - groupNames.begin()) + 1;
       const std::size_t rec = sec.size();
       recordOffset[p.group + ":" + p.name] = rec;
       sec.push_back(static_cast<std::uint8_t>(p.name.size()));
@@ -167,7 +167,8 @@ struct Spec {
       if (p.type == -1) {
         const std::size_t len = p.dims.empty() ? 1 : std::size_t(p.dims[0]);
         for (const auto& s : p.strings)
-          for (std::size_t k = 0; k < len; ++k) sec.push_back(k < s.size() ? std::uint8_t(s[k]) : ' ');
+          for (std::size_t k = 0; k < len; ++k)
+            sec.push_back(k < s.size() ? std::uint8_t(s[k]) : ' ');
       } else {
         for (double v : p.numbers) {
           const std::size_t at = sec.size();
@@ -210,8 +211,8 @@ struct Spec {
         enc.f32(out, 304 + 4 * i, headerEvents[i].second);
         out[376 + i] = 1;
         for (std::size_t k = 0; k < 4; ++k)
-          out[396 + 4 * i + k] = k < headerEvents[i].first.size()
-                                     ? std::uint8_t(headerEvents[i].first[k]) : ' ';
+          out[396 + 4 * i + k] =
+              k < headerEvents[i].first.size() ? std::uint8_t(headerEvents[i].first[k]) : ' ';
       }
     }
     paramStart = 512;
@@ -230,13 +231,19 @@ struct Spec {
       for (int p = 0; p < points; ++p)
         for (int c = 0; c < 4; ++c) {
           const double v = pointData[(std::size_t(f) * points + p) * 4 + c];
-          if (floatStorage) enc.f32(out, at, v); else enc.i16(out, at, int(v));
+          if (floatStorage)
+            enc.f32(out, at, v);
+          else
+            enc.i16(out, at, int(v));
           at += ws;
         }
       for (int s = 0; s < spf; ++s)
         for (int c = 0; c < channels; ++c) {
           const double v = analogData[(std::size_t(f) * spf + s) * channels + c];
-          if (floatStorage) enc.f32(out, at, v); else enc.i16(out, at, int(v));
+          if (floatStorage)
+            enc.f32(out, at, v);
+          else
+            enc.i16(out, at, int(v));
           at += ws;
         }
     }
@@ -269,8 +276,8 @@ struct Spec {
 
 inline std::filesystem::path tempDir() {
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() /
-             ("exo_c3d_test_" + std::to_string(::getpid()));
+    auto d =
+        std::filesystem::temp_directory_path() / ("exo_c3d_test_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();

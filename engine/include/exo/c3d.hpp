@@ -41,16 +41,16 @@ struct C3dHeaderEvent {
 
 /// The 512-byte header (block 1). Word numbers follow the C3D documentation (1-based 16-bit).
 struct C3dHeader {
-  int parameterBlock = 0;        ///< word 1 low byte: first block of the parameter section
-  int pointCount = 0;            ///< word 2
-  int analogPerFrame = 0;        ///< word 3: analog values per 3D frame (channels × samples)
-  int firstFrame = 0;            ///< word 4 (1-based)
-  int lastFrame = 0;             ///< word 5
-  int maxInterpolationGap = 0;   ///< word 6
-  double scale = 0;              ///< words 7–8: point scale; < 0 means floating-point storage
-  int dataStartBlock = 0;        ///< word 9
-  int analogSamplesPerFrame = 0; ///< word 10
-  double frameRate = 0;          ///< words 11–12, Hz
+  int parameterBlock = 0;         ///< word 1 low byte: first block of the parameter section
+  int pointCount = 0;             ///< word 2
+  int analogPerFrame = 0;         ///< word 3: analog values per 3D frame (channels × samples)
+  int firstFrame = 0;             ///< word 4 (1-based)
+  int lastFrame = 0;              ///< word 5
+  int maxInterpolationGap = 0;    ///< word 6
+  double scale = 0;               ///< words 7–8: point scale; < 0 means floating-point storage
+  int dataStartBlock = 0;         ///< word 9
+  int analogSamplesPerFrame = 0;  ///< word 10
+  double frameRate = 0;           ///< words 11–12, Hz
   C3dProcessor processor = C3dProcessor::Intel;  ///< from the parameter section's 4th byte
   bool hasLabelRangeSection = false;             ///< word 148 == 12345
   int labelRangeBlock = 0;                       ///< word 149
@@ -61,10 +61,10 @@ struct C3dHeader {
 struct C3dParameter {
   std::string name;
   std::string description;
-  int type = 0;               ///< -1 char, 1 byte, 2 int16, 4 float
+  int type = 0;  ///< -1 char, 1 byte, 2 int16, 4 float
   bool locked = false;
-  std::vector<int> dims;      ///< as stored (for char: dims[0] = string length)
-  std::int64_t offset = -1;   ///< byte offset of the parameter record in the file
+  std::vector<int> dims;         ///< as stored (for char: dims[0] = string length)
+  std::int64_t offset = -1;      ///< byte offset of the parameter record in the file
   std::int64_t dataOffset = -1;  ///< byte offset of its first data byte
   /// type -1: the strings (trailing blanks removed); count = product of dims[1..], at least 1.
   std::vector<std::string> strings;
@@ -86,9 +86,9 @@ struct C3dParameter {
 struct C3dGroup {
   std::string name;
   std::string description;
-  int id = 0;                 ///< positive group number
+  int id = 0;  ///< positive group number
   bool locked = false;
-  std::int64_t offset = -1;   ///< byte offset of the group record
+  std::int64_t offset = -1;  ///< byte offset of the group record
   std::vector<C3dParameter> parameters;
   const C3dParameter* param(const std::string& name) const;
 };
@@ -101,16 +101,16 @@ struct C3dFile {
   std::vector<C3dGroup> groups;
   std::vector<std::string> warnings;  ///< non-fatal inconsistencies found while reading
 
-  bool floatStorage = false;   ///< data stored as floats (scale < 0)
-  double pointScale = 1;       ///< |scale| applied to integer coordinates and residuals
-  int frameCount = 0;          ///< lastFrame − firstFrame + 1 (or from TRIAL:ACTUAL_*_FIELD)
-  int firstFrame = 1;          ///< 1-based number of the first stored frame
+  bool floatStorage = false;  ///< data stored as floats (scale < 0)
+  double pointScale = 1;      ///< |scale| applied to integer coordinates and residuals
+  int frameCount = 0;         ///< lastFrame − firstFrame + 1 (or from TRIAL:ACTUAL_*_FIELD)
+  int firstFrame = 1;         ///< 1-based number of the first stored frame
   int pointCount = 0;
   int analogChannels = 0;
   int analogSamplesPerFrame = 0;
-  double pointRate = 0;        ///< Hz
-  double analogRate = 0;       ///< Hz (= pointRate × analogSamplesPerFrame)
-  std::int64_t dataOffset = 0; ///< byte offset of frame 0
+  double pointRate = 0;         ///< Hz
+  double analogRate = 0;        ///< Hz (= pointRate × analogSamplesPerFrame)
+  std::int64_t dataOffset = 0;  ///< byte offset of frame 0
 
   /// frames × points × 4 (x, y, z, residual), x fastest within a point, then point, then frame.
   /// Coordinates in file units (POINT:UNITS) after scaling; residual = (low byte of the 4th

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -20,9 +21,12 @@ namespace exo {
 
 const char* c3dProcessorName(C3dProcessor p) {
   switch (p) {
-    case C3dProcessor::Intel: return "Intel";
-    case C3dProcessor::Dec: return "DEC";
-    case C3dProcessor::Mips: return "MIPS";
+    case C3dProcessor::Intel:
+      return "Intel";
+    case C3dProcessor::Dec:
+      return "DEC";
+    case C3dProcessor::Mips:
+      return "MIPS";
   }
   return "?";
 }
@@ -89,7 +93,7 @@ struct DecFormat : LittleEndian {
 
 /// Bounds-checked view on the file buffer. Offsets are absolute byte offsets.
 class ByteView {
-public:
+ public:
   ByteView(const std::vector<std::uint8_t>& b, const std::string& file) : b_(b), file_(file) {}
   std::size_t size() const { return b_.size(); }
   const std::string& file() const { return file_; }
@@ -114,7 +118,7 @@ public:
     throw InputError(loc, problem);
   }
 
-private:
+ private:
   const std::vector<std::uint8_t>& b_;
   const std::string& file_;
 };
@@ -122,9 +126,12 @@ private:
 template <class F>
 decltype(auto) withFormat(C3dProcessor p, F&& f) {
   switch (p) {
-    case C3dProcessor::Dec: return f(DecFormat{});
-    case C3dProcessor::Mips: return f(MipsFormat{});
-    case C3dProcessor::Intel: break;
+    case C3dProcessor::Dec:
+      return f(DecFormat{});
+    case C3dProcessor::Mips:
+      return f(MipsFormat{});
+    case C3dProcessor::Intel:
+      break;
   }
   return f(IntelFormat{});
 }
@@ -186,8 +193,8 @@ std::vector<RawParam> parseParameters(const ByteView& v, std::uint64_t start, st
     v.need(pos, static_cast<std::uint64_t>(nameLen) + 4, "parameter name",
            "name length " + std::to_string(nameLen) + " runs past the end of the parameter section",
            end);
-    std::string name = upper(trimRight(
-        std::string(reinterpret_cast<const char*>(v.at(pos + 2)), static_cast<std::size_t>(nameLen))));
+    std::string name = upper(trimRight(std::string(reinterpret_cast<const char*>(v.at(pos + 2)),
+                                                   static_cast<std::size_t>(nameLen))));
     const std::uint64_t ptrPos = pos + 2 + static_cast<std::uint64_t>(nameLen);
     const int nextRel = Fmt::s16(v.at(ptrPos));
     std::uint64_t body = ptrPos + 2;
@@ -253,8 +260,8 @@ std::vector<RawParam> parseParameters(const ByteView& v, std::uint64_t start, st
         }
         p.strings.reserve(n);
         for (std::size_t i = 0; i < n; ++i)
-          p.strings.push_back(trimRight(
-              std::string(reinterpret_cast<const char*>(v.at(dataPos + i * len)), len)));
+          p.strings.push_back(
+              trimRight(std::string(reinterpret_cast<const char*>(v.at(dataPos + i * len)), len)));
       } else {
         p.values.reserve(static_cast<std::size_t>(count));
         if (p.type != 4) p.ints.reserve(static_cast<std::size_t>(count));
@@ -382,8 +389,9 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
            "parameter section states 0 blocks");
   const std::uint64_t paramEnd = paramStart + static_cast<std::uint64_t>(nBlocks) * kBlock;
   v.need(paramStart, static_cast<std::uint64_t>(nBlocks) * kBlock, "parameter section",
-         "the " + std::to_string(nBlocks) + "-block parameter section extends beyond the end of "
-         "the file (truncated?)");
+         "the " + std::to_string(nBlocks) +
+             "-block parameter section extends beyond the end of "
+             "the file (truncated?)");
   std::vector<RawParam> params = parseParameters<Fmt>(v, paramStart, paramEnd, f.groups);
   for (auto& rp : params) {
     auto it = std::find_if(f.groups.begin(), f.groups.end(),
@@ -411,7 +419,8 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
   std::int64_t first = h.firstFrame, last = h.lastFrame;
   const C3dParameter* aStart = f.param("TRIAL", "ACTUAL_START_FIELD");
   const C3dParameter* aEnd = f.param("TRIAL", "ACTUAL_END_FIELD");
-  if (aStart && aEnd && aStart->ints.size() >= 2 && aEnd->ints.size() >= 2 && h.lastFrame == 65535) {
+  if (aStart && aEnd && aStart->ints.size() >= 2 && aEnd->ints.size() >= 2 &&
+      h.lastFrame == 65535) {
     auto u = [](int x) { return static_cast<std::int64_t>(x < 0 ? x + 65536 : x); };
     first = u(aStart->ints[0]) + 65536 * u(aStart->ints[1]);
     last = u(aEnd->ints[0]) + 65536 * u(aEnd->ints[1]);
@@ -431,8 +440,8 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
     const int u = countValue(used->number(0));
     if (u != h.pointCount)
       fail(used->dataOffset, "POINT:USED",
-           "POINT:USED = " + std::to_string(u) + " disagrees with header word 2 = " +
-               std::to_string(h.pointCount));
+           "POINT:USED = " + std::to_string(u) +
+               " disagrees with header word 2 = " + std::to_string(h.pointCount));
   }
   if (!std::isfinite(h.scale)) fail(12, "header words 7-8", "point scale is not finite");
   f.floatStorage = h.scale < 0;
@@ -450,8 +459,8 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
   // --- Rates -------------------------------------------------------------------------------------
   f.pointRate = h.frameRate;
   if (!(std::isfinite(h.frameRate) && h.frameRate > 0) && f.frameCount > 0)
-    fail(20, "header words 11-12", "frame rate " + std::to_string(h.frameRate) +
-                                       " Hz is not a positive number");
+    fail(20, "header words 11-12",
+         "frame rate " + std::to_string(h.frameRate) + " Hz is not a positive number");
   if (const C3dParameter* pr = f.param("POINT", "RATE"); pr && pr->size() >= 1) {
     const double r = pr->number(0);
     if (!(std::isfinite(r) && r > 0))
@@ -482,9 +491,8 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
     if (u != f.analogChannels)
       fail(au->dataOffset, "ANALOG:USED",
            "ANALOG:USED = " + std::to_string(u) + " disagrees with header words 3/10 (" +
-               std::to_string(h.analogPerFrame) + " / " +
-               std::to_string(h.analogSamplesPerFrame) + " = " +
-               std::to_string(f.analogChannels) + " channels)");
+               std::to_string(h.analogPerFrame) + " / " + std::to_string(h.analogSamplesPerFrame) +
+               " = " + std::to_string(f.analogChannels) + " channels)");
   }
   f.analogRate = f.pointRate * f.analogSamplesPerFrame;
   if (f.analogChannels > 0) {
@@ -501,10 +509,11 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
   }
 
   // --- Data section size -------------------------------------------------------------------------
-  if (h.dataStartBlock < 2) fail(16, "header word 9", "data start block " +
-                                                          std::to_string(h.dataStartBlock) +
-                                                          " is inside the header");
-  f.dataOffset = static_cast<std::int64_t>(h.dataStartBlock - 1) * static_cast<std::int64_t>(kBlock);
+  if (h.dataStartBlock < 2)
+    fail(16, "header word 9",
+         "data start block " + std::to_string(h.dataStartBlock) + " is inside the header");
+  f.dataOffset =
+      static_cast<std::int64_t>(h.dataStartBlock - 1) * static_cast<std::int64_t>(kBlock);
   if (static_cast<std::uint64_t>(f.dataOffset) < paramEnd &&
       static_cast<std::uint64_t>(f.dataOffset) + kBlock > paramStart && f.frameCount > 0)
     fail(16, "header word 9",
@@ -569,8 +578,8 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
                " analog channels");
     for (std::size_t c = 0; c < nch; ++c) {
       if (!std::isfinite(sc[c]))
-        fail(paramOff(scp, "ANALOG"), "ANALOG:SCALE", "scale of channel " + std::to_string(c + 1) +
-                                                " is not finite");
+        fail(paramOff(scp, "ANALOG"), "ANALOG:SCALE",
+             "scale of channel " + std::to_string(c + 1) + " is not finite");
       scale[c] = sc[c];
       offset[c] = unsignedAnalog ? countValue(of[c]) : of[c];
     }
@@ -581,12 +590,14 @@ C3dFile parseWith(const ByteView& v, std::uint64_t paramStart, C3dProcessor proc
     }
   }
 
-  // --- Decode --------------------------------------------------------------------------------------
+  // --- Decode
+  // --------------------------------------------------------------------------------------
   const std::size_t nf = static_cast<std::size_t>(f.frameCount);
   f.points.assign(nf * static_cast<std::size_t>(f.pointCount) * 4, 0.0);
   f.cameraMask.assign(nf * static_cast<std::size_t>(f.pointCount), 0);
-  f.analog.setZero(static_cast<Eigen::Index>(nf * static_cast<std::size_t>(f.analogSamplesPerFrame)),
-                   static_cast<Eigen::Index>(nch));
+  f.analog.setZero(
+      static_cast<Eigen::Index>(nf * static_cast<std::size_t>(f.analogSamplesPerFrame)),
+      static_cast<Eigen::Index>(nch));
   if (nch == 0) f.analog.resize(0, 0);
   if (nf > 0) decodeData<Fmt>(v, f, offset, scale, genScale, unsignedAnalog);
   return f;
@@ -680,12 +691,17 @@ C3dFile parseC3d(const std::vector<std::uint8_t>& bytes, const std::string& name
            "processor type " + std::to_string(procByte) +
                " is not 84 (Intel), 85 (DEC) or 86 (MIPS) — wrong parameter-section pointer?");
   const C3dProcessor proc = static_cast<C3dProcessor>(procByte);
-  return withFormat(proc, [&](auto fmt) {
-    return parseWith<decltype(fmt)>(v, paramStart, proc);
-  });
+  return withFormat(proc, [&](auto fmt) { return parseWith<decltype(fmt)>(v, paramStart, proc); });
 }
 
 C3dFile readC3dRaw(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    ErrorLocation loc;
+    loc.file = path;
+    throw InputError(loc,
+                     std::filesystem::exists(path, ec) ? "not a regular file" : "file not found");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     ErrorLocation loc;

@@ -13,14 +13,15 @@
 ///   Vicon/AMTI type 4, the C3D test-suite sample) carry the reaction ON THE BODY in plate axes:
 ///   a standing subject gives F_z < 0 along the into-floor plate z. This is also what the common
 ///   readers output (ground reaction = plate axes · channels), so no sign reversal is applied;
-///   a plate whose mean loaded vertical force points down gets a warning. Moments are moved to the surface
-///   centre S: M_S = M_O + F × ORIGIN; COP (relative to S, in the surface plane) =
-///   (−M_S,y / F_z, M_S,x / F_z, 0); free moment T_z = M_S,z − (COP × F)_z.
+///   a plate whose mean loaded vertical force points down gets a warning. Moments are moved to the
+///   surface centre S: M_S = M_O + F × ORIGIN; COP (relative to S, in the surface plane) = (−M_S,y
+///   / F_z, M_S,x / F_z, 0); free moment T_z = M_S,z − (COP × F)_z.
 /// - Type 3 (Kistler): F = (fx12 + fx34, fy14 + fy23, Σ fz), M_x = b (fz1 + fz2 − fz3 − fz4),
 ///   M_y = a (fz2 + fz3 − fz1 − fz4), M_z = b (fx34 − fx12) + a (fy14 − fy23), moved by
 ///   F × (0, 0, az0); FPCOPPOLY COP correction (mm) applied when present.
 /// - Type 4: (F, M) = CAL_MATRIX · channels, CAL_MATRIX stored column by column (first index
-///   = output row).
+///   = output row). Gait.c3d confirms the orientation: read transposed, its plate 1 stops
+///   pushing up and plate 2 shows a ~78 N·m free moment (test GaitCalMatrixOrientation).
 /// - FORCE_PLATFORM:ZERO (first, last frame ≥ 1): the mean of each plate channel over those frames
 ///   is subtracted first (baseline); "0 0" means none.
 /// - Output: force and free moment ON the body = plate axes · (F, T_z ẑ), COP in the lab.
@@ -113,7 +114,7 @@ struct LabPlate {
   PlateGeom geom;
   Track force;  ///< on the body
   Track cop;
-  Track moment; ///< free moment on the body
+  Track moment;  ///< free moment on the body
 };
 
 /// Screen axis string ("+Z", "-X") → unit vector, or zero.
@@ -151,7 +152,8 @@ std::string axisName(const Vec3& v) {
   return os.str();
 }
 
-std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vector<std::string>& warn) {
+std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale,
+                                    std::vector<std::string>& warn) {
   std::vector<LabPlate> out;
   const C3dParameter* usedP = f.param("FORCE_PLATFORM", "USED");
   if (!usedP || usedP->size() == 0) return out;
@@ -243,7 +245,8 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
     lp.geom.axes.col(1) = ey;
     lp.geom.axes.col(2) = ez;
     Vec3 origin;
-    for (int j = 0; j < 3; ++j) origin[j] = origP.number(static_cast<std::size_t>(i * 3 + j)) * lenScale;
+    for (int j = 0; j < 3; ++j)
+      origin[j] = origP.number(static_cast<std::size_t>(i * 3 + j)) * lenScale;
     if (!origin.allFinite())
       fail(f, origP.elementOffset(static_cast<std::size_t>(i * 3)), "FORCE_PLATFORM:ORIGIN",
            tag + ": origin is not finite");
@@ -258,8 +261,9 @@ std::vector<LabPlate> computePlates(const C3dFile& f, double lenScale, std::vect
       if (lp.type == 1) origin[0] = origin[1] = 0;
       if (origin[2] > 0) {
         origin = -origin;
-        warn.push_back(tag + ": FORCE_PLATFORM:ORIGIN has z > 0; used as the vector from the "
-                             "transducer origin to the surface centre after negation");
+        warn.push_back(tag +
+                       ": FORCE_PLATFORM:ORIGIN has z > 0; used as the vector from the "
+                       "transducer origin to the surface centre after negation");
       }
     }
     Eigen::Matrix<double, 6, 6> cal = Eigen::Matrix<double, 6, 6>::Identity();
@@ -510,10 +514,11 @@ Trial c3dToTrial(const C3dFile& f) {
       for (char c : labels[static_cast<std::size_t>(p)])
         if (std::isalnum(static_cast<unsigned char>(c)))
           l.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
-      const bool isBack = l.find("PSI") != std::string::npos || l.find("IPS") != std::string::npos ||
+      const bool isBack = l.find("PSI") != std::string::npos ||
+                          l.find("IPS") != std::string::npos ||
                           l.find("SACR") != std::string::npos || l == "VSAC";
-      const bool isFront = !isBack && (l.find("ASI") != std::string::npos ||
-                                       l.find("IAS") != std::string::npos);
+      const bool isFront =
+          !isBack && (l.find("ASI") != std::string::npos || l.find("IAS") != std::string::npos);
       if (!isBack && !isFront) continue;
       for (int fr = 0; fr < nf; ++fr) {
         if (f.point(fr, p, 3) < 0) continue;
@@ -592,7 +597,8 @@ Trial c3dToTrial(const C3dFile& f) {
     for (int p = 0; p < f.pointCount; ++p) {
       if (!isModel[static_cast<std::size_t>(p)]) continue;
       for (int j = 0; j < 3; ++j) {
-        ct.columns.push_back(labels[static_cast<std::size_t>(p)] + "_" + static_cast<char>('X' + j));
+        ct.columns.push_back(labels[static_cast<std::size_t>(p)] + "_" +
+                             static_cast<char>('X' + j));
         for (int fr = 0; fr < nf; ++fr)
           ct.values(fr, col) = f.point(fr, p, 3) < 0 ? kNaN : f.point(fr, p, j);
         ++col;
@@ -672,7 +678,8 @@ Trial c3dToTrial(const C3dFile& f) {
   // Short codes "RHS", "LTO", "RIC", "RFS", "LFO" (header section, Qualisys EVENT labels).
   auto addCode = [&](const std::string& code, double time) {
     std::string u;
-    for (char ch : code) u.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(ch))));
+    for (char ch : code)
+      u.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(ch))));
     if (u.size() < 3) return false;
     const std::string side = u[0] == 'L' ? "Left" : (u[0] == 'R' ? "Right" : "");
     const std::string k = u.substr(1);
@@ -719,12 +726,15 @@ Trial c3dToTrial(const C3dFile& f) {
     SubjectInfo s;
     if (mass && mass->size()) s.mass = mass->number(0);
     if (height && height->size()) s.height = height->number(0) * lenScale;
-    if (const C3dParameter* nm = f.param("SUBJECTS", "NAMES"); nm && nm->size()) s.id = nm->string(0);
+    if (const C3dParameter* nm = f.param("SUBJECTS", "NAMES"); nm && nm->size())
+      s.id = nm->string(0);
     t.subject = s;
   }
   return t;
 }
 
-Trial readC3d(const std::string& path) { return c3dToTrial(readC3dRaw(path)); }
+Trial readC3d(const std::string& path) {
+  return c3dToTrial(readC3dRaw(path));
+}
 
 }  // namespace exo
