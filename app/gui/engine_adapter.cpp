@@ -8,6 +8,7 @@
 #include "exo/body.hpp"
 #include "exo/c3d.hpp"
 #include "exo/error.hpp"
+#include "exo/events.hpp"
 #include "exo/io.hpp"
 #include "exo/markerset.hpp"
 #include "exo/signal.hpp"
@@ -161,15 +162,49 @@ Computed computeSubject(const Trial& raw, const SubjectInfo& info) {
   } catch (const std::exception& e) {
     r.row.warnings << QString::fromUtf8(e.what());
   }
-  for (const ForcePlate& p : filtered.plates) {
+  // Gait events (engine events stage): plate contacts + Zeni, the first right stride, ideally
+  // one whose stance is on a plate.
+  Feet feet;
+  for (Side sd : {Side::Right, Side::Left}) {
+    feet[static_cast<std::size_t>(sd)].heel = kin->leg(sd).heel;
+    feet[static_cast<std::size_t>(sd)].toe = kin->leg(sd).toe;
+  }
+  std::vector<std::string> evWarnings;
+  std::vector<PlateContact> contacts;
+  try {
+    contacts = detectContacts(filtered, feet, {}, &evWarnings);
+    const std::vector<GaitEvent> zeni =
+        zeniEvents(feet, kin->segment(SegmentId::Pelvis).origin, kin->rate, kin->startTime);
+    const EventSet events = combineEvents(contacts, zeni);
+    for (const auto& w : events.warnings) evWarnings.push_back(w);
+    const std::vector<Stride> strides = findStrides(events.events, contacts, Side::Right);
+    const Stride* pick = nullptr;
+    for (const Stride& st : strides)
+      if (st.stanceOnPlate && !pick) pick = &st;
+    if (!pick && !strides.empty()) pick = &strides.front();
+    if (pick) {
+      scene->strideStartFrame = (pick->start - kin->startTime) * kin->rate;
+      scene->strideEndFrame = (pick->end - kin->startTime) * kin->rate;
+      r.strideSeconds = pick->end - pick->start;
+      scene->label = QString::fromStdString(pick->stanceOnPlate ? "right stride, stance on plate"
+                                                                : "right stride");
+    } else {
+      evWarnings.push_back("no complete right stride found: the timeline spans the whole trial");
+    }
+  } catch (const std::exception& e) {
+    evWarnings.push_back(std::string("gait events: ") + e.what());
+  }
+  r.row.warnings << toQt(evWarnings);
+  for (std::size_t i = 0; i < filtered.plates.size(); ++i) {
+    const ForcePlate& p = filtered.plates[i];
     widgets::SceneForce f;
     f.side = Side::Right;
+    for (const PlateContact& pc : contacts)
+      if (pc.plate == static_cast<int>(i)) f.side = pc.side;
     f.force = onKinematicClock(p.force, p.startTime, p.rate, *kin);
     f.cop = onKinematicClock(p.cop, p.startTime, p.rate, *kin);
     scene->forces.push_back(std::move(f));
   }
-  r.row.warnings << QStringLiteral(
-      "no stride events in this build: the timeline spans the whole trial");
 #endif
   if (scene->strideEndFrame <= scene->strideStartFrame) {
     scene->strideStartFrame = 0;
@@ -186,7 +221,9 @@ Computed computeSubject(const Trial& raw, const SubjectInfo& info) {
     scene->plates.push_back(sp);
   }
   scene->kinematics = kin;
-  scene->label = QString("%1 · %2").arg(QString::fromStdString(info.id), r.row.trial);
+  scene->label = QString("%1 · %2%3")
+                     .arg(QString::fromStdString(info.id), r.row.trial,
+                          scene->label.isEmpty() ? QString() : " · " + scene->label);
   r.segments = segmentRows(*kin, body);
   r.scene = scene;
   return c;
