@@ -27,6 +27,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+# exo_mesh (pulley meshes through assimp, kept out of exo_engine's link interface).
+find_package(assimp REQUIRED)
+add_subdirectory(engine/mesh)
 add_subdirectory(app/cli)
 
 if(EXO_BUILD_GUI)

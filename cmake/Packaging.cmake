@@ -9,6 +9,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/packaging/io.github.exosuit_workbench.metain
         DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/exosuit-workbench.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+# The user-editable motor / gearhead / cable catalogue (exo/catalogue.hpp search order).
+install(FILES ${PROJECT_SOURCE_DIR}/resources/catalogue/motors.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/exosuit-workbench/catalogue)
 if(EXO_INSTALL_DATA AND IS_DIRECTORY "${EXO_SHARED_DATA_DIR}")
   install(DIRECTORY "${EXO_SHARED_DATA_DIR}/"
           DESTINATION ${CMAKE_INSTALL_DATADIR}/exosuit-workbench/data

@@ -23,6 +23,13 @@ foreach(src ${EXO_ENGINE_TESTS})
   endif()
 endforeach()
 
+# Export stage: the pulley mesh test reads the STL / glTF files back through assimp.
+if(TARGET engine_test_export_mesh)
+  target_link_libraries(engine_test_export_mesh PRIVATE exo_mesh assimp::assimp)
+endif()
+# The .deb package: cpack in the build tree, dpkg-deb -x into a prefix, run the programs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/package/package_tests.cmake)
+
 if(EXO_BUILD_GUI AND TARGET exo_widgets)
   file(GLOB EXO_WIDGET_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/test_*.cpp)
   foreach(src ${EXO_WIDGET_TESTS})
