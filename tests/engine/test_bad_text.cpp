@@ -63,7 +63,9 @@ void expectError(const std::function<void()>& f, const std::string& file, long l
     EXPECT_EQ(e.where().line, line) << what;
     EXPECT_EQ(e.where().field, field) << what;
     EXPECT_NE(what.find(file), std::string::npos) << what;
-    EXPECT_NE(what.find("line " + std::to_string(line)), std::string::npos) << what;
+    if (line >= 0) {
+      EXPECT_NE(what.find("line " + std::to_string(line)), std::string::npos) << what;
+    }
     if (!field.empty()) {
       EXPECT_NE(what.find("field '" + field + "'"), std::string::npos) << what;
     }
@@ -139,6 +141,10 @@ TEST_F(BadText, WbdsMkr) {
   for (int i = 0; i < 4; ++i) s += std::to_string(i * 0.01) + "\t1\t900\t120\tNaN\tNaN\tNaN\n";
   p = write("nancolumn_mkr.txt", s);
   expectError(mkr(p), p, 2, "L.ASISX", "NaN column");
+  s = kMkrHeader + mkrRow(0, 1) + mkrRow(1e-7, 2);
+  p = write("rate_mkr.txt", s);
+  expectError(mkr(p), p, 3, "Time", "absurd marker rate");
+  expectError(mkr(dir_.string()), dir_.string(), -1, "", "not a regular file");
   p = write("one_row_mkr.txt", kMkrHeader + mkrRow(0, 1));
   expectError(mkr(p), p, 2, "Time", "single frame");
 
@@ -249,6 +255,8 @@ TEST_F(BadText, TrcAndForces) {
   expectError(trc(p), p, 8, "B Y", "not a number (\"5e\")");
   p = write("notrc.trc", "hello\n");
   expectError(trc(p), p, 1, "PathFileType", "not a .trc");
+  p = write("nolabels.trc", head + "100\t100\t2\t0\tmm\n" + "Frame#\tTime\n\n1\t0\n2\t0.01\n");
+  expectError(trc(p), p, 4, "Frame#", "no marker labels");
   p = write("vals.trc", head + "100\t100\t2\n" + labels + rows);
   expectError(trc(p), p, 3, "NumMarkers", "5 keys but 3 values");
 

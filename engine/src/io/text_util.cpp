@@ -5,12 +5,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
 namespace exo::io {
 
 std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError({path, -1, -1, -1, ""}, "not a regular file");
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError({path, -1, -1, -1, ""}, "cannot open the file");
   const auto size = in.tellg();

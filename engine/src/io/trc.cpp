@@ -60,6 +60,7 @@ Trial readTrc(const std::string& path) {
                                                     std::to_string(i + 1) + ")");
     labels.emplace_back(f[i]);
   }
+  if (labels.empty()) fail(path, labelLine, "Frame#", "no marker labels after Frame# and Time");
   if (!cur.next(line)) fail(path, labelLine + 1, "X1", "truncated header (no X1 Y1 Z1 line)");
   Trial t;
   t.format = "TRC";

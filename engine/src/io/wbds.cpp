@@ -143,6 +143,8 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     if (n < 2) fail(mkrPath, lineOf[0], header[0], "a single frame: the rate cannot be inferred");
     const double t0 = cells[0], t1 = cells[(n - 1) * nc];
     const double rate = io::snapRate((n - 1) / (t1 - t0));
+    if (!(rate >= 1.0 && rate <= 100000.0))
+      fail(mkrPath, lineOf[n - 1], header[0], "absurd marker rate " + std::to_string(rate) + " Hz from the Time column");
     const double dt = 1.0 / rate;
     for (int r = 1; r < n; ++r) {
       const double step = cells[r * nc] - cells[(r - 1) * nc];
