@@ -33,8 +33,10 @@ std::vector<Interval> loadedIntervals(const ForcePlate& p) {
   for (int r = 0; r < p.force.rows(); ++r) {
     const double fy = p.force(r, 1);
     if (!(fy > kLoadedN)) continue;
-    if (out.empty() || out.back().last != r - 1) out.push_back({r, r, fy});
-    else out.back().last = r, out.back().peak = std::max(out.back().peak, fy);
+    if (out.empty() || out.back().last != r - 1)
+      out.push_back({r, r, fy});
+    else
+      out.back().last = r, out.back().peak = std::max(out.back().peak, fy);
   }
   return out;
 }
@@ -59,7 +61,8 @@ void printPlates(std::ostream& os, const std::vector<ForcePlate>& plates) {
     if (!p.corners.empty()) {
       double cx = 0, cz = 0;
       for (const auto& c : p.corners) cx += c.x(), cz += c.z();
-      os << ", centre (" << fmt(cx / p.corners.size()) << ", " << fmt(cz / p.corners.size()) << ") m";
+      os << ", centre (" << fmt(cx / p.corners.size()) << ", " << fmt(cz / p.corners.size())
+         << ") m";
     }
     if (p.type) os << ", type " << p.type;
     os << "\n";
@@ -101,8 +104,8 @@ void printTrial(std::ostream& os, const Trial& t) {
   for (const auto& f : t.files) os << ' ' << f;
   os << "\n";
   const double dur = t.markerRate > 0 ? (t.frameCount - 1) / t.markerRate : 0;
-  os << "markers: " << t.markers.size() << " at " << fmt(t.markerRate, 2) << " Hz, "
-     << t.frameCount << " frames, " << fmt(dur) << " s (t = " << fmt(t.startTime) << " .. "
+  os << "markers: " << t.markers.size() << " at " << fmt(t.markerRate, 2) << " Hz, " << t.frameCount
+     << " frames, " << fmt(dur) << " s (t = " << fmt(t.startTime) << " .. "
      << fmt(t.startTime + dur) << " s)\n";
   std::vector<std::string> labels;
   for (const auto& m : t.markers) labels.push_back(m.label);
@@ -162,9 +165,12 @@ int inspectOne(const std::vector<std::string>& files) {
     const auto subs = readSubjectsCsv(files[0]);
     os << "format: subjects table\nsubjects: " << subs.size() << "\n";
     for (const auto& s : subs)
-      os << "  " << s.id << ": " << (s.sex == Sex::Male ? "M" : s.sex == Sex::Female ? "F" : "?")
-         << ", age " << fmt(s.age, 0) << ", height " << fmt(s.height) << " m, mass " << fmt(s.mass, 2)
-         << " kg\n";
+      os << "  " << s.id << ": "
+         << (s.sex == Sex::Male     ? "M"
+             : s.sex == Sex::Female ? "F"
+                                    : "?")
+         << ", age " << fmt(s.age, 0) << ", height " << fmt(s.height) << " m, mass "
+         << fmt(s.mass, 2) << " kg\n";
   } else if (kind == "external-loads-xml") {
     const auto loads = readExternalLoadsXml(files[0]);
     os << "format: OpenSim ExternalLoads\nloads: " << loads.size() << "\n";
@@ -206,19 +212,22 @@ int run(const Args& args) {
   bool together = false;
   for (const auto& a : args) {
     if (a == "--help" || a == "-h") {
-      std::cout << "usage: exosuit inspect [--together] FILE...\n\n"
-                   "Prints what each file holds: format, labels, marker rate, frames, duration,\n"
-                   "plates with their loaded intervals (Fy > 20 N) and the events the file states.\n"
-                   "Companion files (WBDS grf beside its mkr, .forces/.mot beside a .trc) are found\n"
-                   "automatically. --together: all FILEs form one trial (e.g. a .trc, a GRF .mot and\n"
-                   "its ExternalLoads .xml).\n";
+      std::cout
+          << "usage: exosuit inspect [--together] FILE...\n\n"
+             "Prints what each file holds: format, labels, marker rate, frames, duration,\n"
+             "plates with their loaded intervals (Fy > 20 N) and the events the file states.\n"
+             "Companion files (WBDS grf beside its mkr, .forces/.mot beside a .trc) are found\n"
+             "automatically. --together: all FILEs form one trial (e.g. a .trc, a GRF .mot and\n"
+             "its ExternalLoads .xml).\n";
       return 0;
     }
-    if (a == "--together") together = true;
+    if (a == "--together")
+      together = true;
     else if (!a.empty() && a[0] == '-') {
       std::cerr << "exosuit inspect: unknown option '" << a << "'\n";
       return 2;
-    } else files.push_back(a);
+    } else
+      files.push_back(a);
   }
   if (files.empty()) {
     std::cerr << "usage: exosuit inspect [--together] FILE...\n";
@@ -239,7 +248,8 @@ int run(const Args& args) {
 }
 
 const bool registered = registerCommand(
-    {"inspect", "describe gait files: format, markers, rates, plates and loaded intervals", &run, 10});
+    {"inspect", "describe gait files: format, markers, rates, plates and loaded intervals", &run,
+     10});
 
 }  // namespace
 }  // namespace exo::cli

@@ -28,7 +28,8 @@ BENCHMARK(BM_WbdsMkr)->Unit(benchmark::kMicrosecond);
 
 /// WBDS marker + plate files together; the grf share is this minus BM_WbdsMkr.
 void BM_WbdsMkrGrf(benchmark::State& st) {
-  const std::string m = kData + "wbds/WBDS42walkO01Cmkr.txt", g = kData + "wbds/WBDS42walkO01Cgrf.txt";
+  const std::string m = kData + "wbds/WBDS42walkO01Cmkr.txt",
+                    g = kData + "wbds/WBDS42walkO01Cgrf.txt";
   for (auto _ : st) benchmark::DoNotOptimize(exo::readWbdsTrial(m, g));
   st.SetBytesProcessed(st.iterations() * bytesOf({m, g}));
   st.SetLabel("WBDS42 mkr+grf");

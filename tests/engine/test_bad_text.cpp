@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -21,7 +21,7 @@ namespace {
 const std::string kData = std::string(EXO_SHARED_DATA) + "/";
 
 class BadText : public ::testing::Test {
-protected:
+ protected:
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("exo_bad_text_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
@@ -168,7 +168,8 @@ TEST_F(BadText, WbdsMkr) {
 TEST_F(BadText, WbdsGrf) {
   const std::string mkrP = write("ok_mkr.txt", goodMkr(6));
   std::string h = "Time";
-  for (const char* n : {"Fx1", "Fy1", "Fz1", "COPx1", "COPy1", "COPz1", "Ty1"}) h += std::string("\t") + n;
+  for (const char* n : {"Fx1", "Fy1", "Fz1", "COPx1", "COPy1", "COPz1", "Ty1"})
+    h += std::string("\t") + n;
   h += "\n";
   auto row = [](int frame, const std::string& fy) {
     return std::to_string(frame) + "\t0\t" + fy + "\t0\t300\t0\t-203\t0\n";
@@ -199,7 +200,8 @@ TEST_F(BadText, WbdsGrf) {
   // Truncated real grf paired with its real mkr: the cut row is ragged.
   const std::string realG = kData + "wbds/WBDS27walkO01Cgrf.txt";
   p = write("truncated_WBDS27grf.txt", headLines(realG, 301, 9));
-  expectError([&] { exo::readWbdsTrial(kData + "wbds/WBDS27walkO01Cmkr.txt", p); }, p, 302, "Fz1", "ragged row");
+  expectError([&] { exo::readWbdsTrial(kData + "wbds/WBDS27walkO01Cmkr.txt", p); }, p, 302, "Fz1",
+              "ragged row");
 }
 
 // ---- WBDS curves and subjects ----------------------------------------------------------------
@@ -214,7 +216,8 @@ TEST_F(BadText, CurvesAndSubjects) {
   expectError(cur(p), p, 2, "RHipMomentX", "NaN column");
 
   auto sub = [](const std::string& q) { return [q] { exo::readSubjectsCsv(q); }; };
-  p = write("subjects_height.csv", "Subject,Sex,Age,Height_m,Mass_kg\n27,M,55,1.656,79.1\n28,M,50,16.45,71.75\n");
+  p = write("subjects_height.csv",
+            "Subject,Sex,Age,Height_m,Mass_kg\n27,M,55,1.656,79.1\n28,M,50,16.45,71.75\n");
   expectError(sub(p), p, 3, "Height_m", "implausible value");
   p = write("subjects_sex.csv", "Subject,Sex,Age,Height_m,Mass_kg\n27,X,55,1.656,79.1\n");
   expectError(sub(p), p, 2, "Sex", "M or F");
@@ -251,7 +254,8 @@ TEST_F(BadText, TrcAndForces) {
   expectError(trc(p), p, 3, "NumFrames", "absurd");
   p = write("ratemismatch.trc", head + "60\t100\t2\t2\tmm\n" + labels + rows);
   expectError(trc(p), p, 3, "DataRate", "steps at");
-  p = write("cell.trc", head + "100\t100\t2\t2\tmm\n" + labels + "1\t0\t1\t2\t3\t4\t5\t6\n2\t0.01\t1\t2\t3\t4\t5e\t6\n");
+  p = write("cell.trc", head + "100\t100\t2\t2\tmm\n" + labels +
+                            "1\t0\t1\t2\t3\t4\t5\t6\n2\t0.01\t1\t2\t3\t4\t5e\t6\n");
   expectError(trc(p), p, 8, "B Y", "not a number (\"5e\")");
   p = write("notrc.trc", "hello\n");
   expectError(trc(p), p, 1, "PathFileType", "not a .trc");
@@ -262,27 +266,32 @@ TEST_F(BadText, TrcAndForces) {
 
   // .forces
   exo::Trial host;
-  auto forces = [&host](const std::string& fp) { return [fp, &host] { exo::readBmclabForces(fp, host); }; };
+  auto forces = [&host](const std::string& fp) {
+    return [fp, &host] { exo::readBmclabForces(fp, host); };
+  };
   const std::string realF = kData + "bmclab/walk2.forces";
   p = write("truncated_walk2.forces", headLines(realF, 400));
   expectError(forces(p), p, 400, "NumberOfSamples", "truncated file");
   p = write("cut_walk2.forces", headLines(realF, 300, 100));
   expectError(forces(p), p, 301, "FZ3", "ragged row");  // 17 fields survive the cut
-  const std::string fh = "[Force Data]\nNumberOfForcePlates=1\nSampleRate=450.000000\nNumberOfSamples=2\n"
-                         "#Sample\tFX1\tFY1\tFZ1\tX1\tY1\tZ1\tMZ1\n";
+  const std::string fh =
+      "[Force Data]\nNumberOfForcePlates=1\nSampleRate=450.000000\nNumberOfSamples=2\n"
+      "#Sample\tFX1\tFY1\tFZ1\tX1\tY1\tZ1\tMZ1\n";
   p = write("cell.forces", fh + "1\t0\t0\t0\t300\t0\t-203\t0\n2\t0\tx\t0\t300\t0\t-203\t0\n");
   expectError(forces(p), p, 7, "FY1", "not a number");
-  p = write("plates.forces", "[Force Data]\nNumberOfForcePlates=0\nSampleRate=450\nNumberOfSamples=2\n#Sample\n");
+  p = write("plates.forces",
+            "[Force Data]\nNumberOfForcePlates=0\nSampleRate=450\nNumberOfSamples=2\n#Sample\n");
   expectError(forces(p), p, 2, "NumberOfForcePlates", "absurd");
-  p = write("label.forces", "[Force Data]\nNumberOfForcePlates=1\nSampleRate=450\nNumberOfSamples=1\n"
-                            "#Sample\tFX1\tFY1\tFZ1\tX1\tY1\tZ1\tTZ1\n1\t0\t0\t0\t0\t0\t0\t0\n");
+  p = write("label.forces",
+            "[Force Data]\nNumberOfForcePlates=1\nSampleRate=450\nNumberOfSamples=1\n"
+            "#Sample\tFX1\tFY1\tFZ1\tX1\tY1\tZ1\tTZ1\n1\t0\t0\t0\t0\t0\t0\t0\n");
   expectError(forces(p), p, 5, "TZ1", "expected column MZ1");
   p = write("gap.forces", fh + "1\t0\t0\t0\t300\t0\t-203\t0\n3\t0\t0\t0\t300\t0\t-203\t0\n");
   expectError(forces(p), p, 7, "#Sample", "not consecutive");
   // Plates that do not cover the markers' span.
   exo::Trial w = exo::readTrc(kData + "bmclab/walk2.trc");
-  expectError([&] { exo::readBmclabForces(kData + "bmclab/walk1.forces", w); }, kData + "bmclab/walk1.forces", 5,
-              "NumberOfSamples", "the plates cover");
+  expectError([&] { exo::readBmclabForces(kData + "bmclab/walk1.forces", w); },
+              kData + "bmclab/walk1.forces", 5, "NumberOfSamples", "the plates cover");
 }
 
 // ---- OpenSim .mot/.sto, ExternalLoads .xml, CSV ------------------------------------------------
@@ -311,13 +320,15 @@ TEST_F(BadText, MotXmlCsv) {
   const std::string realX = kData + "opensim-rajagopal/grf_walk.xml";
   p = write("truncated_grf.xml", headLines(realX, 20));
   expectError(xml(p), p, 3, "ExternalLoads", "truncated file");
-  p = write("cutforce.xml", "<?xml version=\"1.0\"?>\n<ExternalLoads name=\"x\">\n<objects>\n"
-                            "<ExternalForce name=\"R\">\n<applied_to_body>calcn_r</applied_to_body>\n"
-                            "</objects></ExternalLoads>\n");
+  p = write("cutforce.xml",
+            "<?xml version=\"1.0\"?>\n<ExternalLoads name=\"x\">\n<objects>\n"
+            "<ExternalForce name=\"R\">\n<applied_to_body>calcn_r</applied_to_body>\n"
+            "</objects></ExternalLoads>\n");
   expectError(xml(p), p, 4, "ExternalForce", "no closing");
-  p = write("noforceid.xml", "<ExternalLoads name=\"x\">\n<objects>\n<ExternalForce name=\"R\">\n"
-                             "<applied_to_body>calcn_r</applied_to_body>\n<point_identifier>p</point_identifier>\n"
-                             "</ExternalForce>\n</objects></ExternalLoads>\n");
+  p = write("noforceid.xml",
+            "<ExternalLoads name=\"x\">\n<objects>\n<ExternalForce name=\"R\">\n"
+            "<applied_to_body>calcn_r</applied_to_body>\n<point_identifier>p</point_identifier>\n"
+            "</ExternalForce>\n</objects></ExternalLoads>\n");
   expectError(xml(p), p, 3, "force_identifier", "has no <force_identifier>");
   p = write("notxml.xml", "hello\n");
   expectError(xml(p), p, 1, "", "not an XML");
@@ -325,8 +336,9 @@ TEST_F(BadText, MotXmlCsv) {
   auto csv = [](const std::string& q) { return [q] { exo::readCsvTrial(q); }; };
   p = write("noz.csv", "# rate=100\ntime,A_X,A_Y\n0,1,2\n");
   expectError(csv(p), p, 2, "A_Z", "marker column missing");
-  p = write("plate.csv", "# rate=100\ntime,A_X,A_Y,A_Z,P_Fx,P_Fy,P_Fz,P_COPx,P_COPy,P_COPz\n"
-                         "0,1,2,3,0,0,0,0,0,0\n0.01,1,2,3,0,,0,0,0,0\n");
+  p = write("plate.csv",
+            "# rate=100\ntime,A_X,A_Y,A_Z,P_Fx,P_Fy,P_Fz,P_COPx,P_COPy,P_COPz\n"
+            "0,1,2,3,0,0,0,0,0,0\n0.01,1,2,3,0,,0,0,0,0\n");
   expectError(csv(p), p, 4, "P_Fy", "only marker cells may be empty");
   p = write("rate.csv", "# rate=100\ntime,A_X,A_Y,A_Z\n0,1,2,3\n0.02,1,2,3\n");
   expectError(csv(p), p, 1, "rate", "steps at");
@@ -362,7 +374,8 @@ TEST_F(BadText, DispatcherNamesTheFile) {
     EXPECT_EQ(e.where().file, p);
     EXPECT_NE(std::string(e.what()).find("unknown file format"), std::string::npos);
   }
-  const std::string g = write("lonely_grf.txt", "Time\tFx1\tFy1\tFz1\tCOPx1\tCOPy1\tCOPz1\tTy1\n1\t0\t0\t0\t0\t0\t0\t0\n");
+  const std::string g = write(
+      "lonely_grf.txt", "Time\tFx1\tFy1\tFz1\tCOPx1\tCOPy1\tCOPz1\tTy1\n1\t0\t0\t0\t0\t0\t0\t0\n");
   try {
     exo::loadTrial({g});
     ADD_FAILURE();

@@ -74,13 +74,19 @@ TEST(Subjects, PopulationLayout) {
 
 TEST(Dispatch, DetectFormatOfEveryTextFile) {
   const std::pair<const char*, const char*> files[] = {
-      {"wbds/WBDS27walkO01Cmkr.txt", "WBDS-mkr"},       {"wbds/WBDS27walkO01Cgrf.txt", "WBDS-grf"},
-      {"wbds/WBDS27walkOCang.txt", "WBDS-curves"},      {"wbds/WBDS42walkOCknt.txt", "WBDS-curves"},
-      {"wbds/subjects.csv", "subjects-csv"},            {"bmclab/walk1.trc", "trc"},
-      {"bmclab/walk2.forces", "forces"},                {"opensim-rajagopal/grf_walk.mot", "mot"},
+      {"wbds/WBDS27walkO01Cmkr.txt", "WBDS-mkr"},
+      {"wbds/WBDS27walkO01Cgrf.txt", "WBDS-grf"},
+      {"wbds/WBDS27walkOCang.txt", "WBDS-curves"},
+      {"wbds/WBDS42walkOCknt.txt", "WBDS-curves"},
+      {"wbds/subjects.csv", "subjects-csv"},
+      {"bmclab/walk1.trc", "trc"},
+      {"bmclab/walk2.forces", "forces"},
+      {"opensim-rajagopal/grf_walk.mot", "mot"},
       {"opensim-rajagopal/grf_walk.xml", "external-loads-xml"},
-      {"opensim-rajagopal/static_walk_1.trc", "trc"},   {"c3d/kt_BTS.c3d", "c3d"},
-      {"bmclab/Gait.c3d", "c3d"},                       {"bmclab/WinterTableA1.txt", "winter-2d"}};
+      {"opensim-rajagopal/static_walk_1.trc", "trc"},
+      {"c3d/kt_BTS.c3d", "c3d"},
+      {"bmclab/Gait.c3d", "c3d"},
+      {"bmclab/WinterTableA1.txt", "winter-2d"}};
   for (const auto& [f, kind] : files) EXPECT_EQ(exo::detectFormat(kData + f), kind) << f;
   EXPECT_EQ(exo::detectFormat(kTest + "csv/analytic_trial.csv"), "csv-trial");
   EXPECT_EQ(exo::detectFormat(kTest + "csv/population.csv"), "subjects-csv");
@@ -93,8 +99,9 @@ TEST(Dispatch, LoadTrialFindsCompanions) {
   EXPECT_EQ(w.plates.size(), 5u);
   EXPECT_DOUBLE_EQ(w.plates[0].rate, 100.0);
   // grf alone: its mkr is found; with the subjects table and curves attached.
-  const exo::Trial g = exo::loadTrial({kData + "wbds/WBDS28walkO01Cgrf.txt", kData + "wbds/subjects.csv",
-                                       kData + "wbds/WBDS28walkOCknt.txt"});
+  const exo::Trial g =
+      exo::loadTrial({kData + "wbds/WBDS28walkO01Cgrf.txt", kData + "wbds/subjects.csv",
+                      kData + "wbds/WBDS28walkOCknt.txt"});
   EXPECT_EQ(g.frameCount, 332);
   ASSERT_TRUE(g.subject.has_value());
   EXPECT_EQ(g.subject->id, "28");
@@ -127,7 +134,8 @@ TEST(Dispatch, LoadTrialFindsCompanions) {
 }
 
 TEST(Dispatch, ClearErrors) {
-  auto expectError = [](const std::vector<std::string>& files, const std::string& file, const std::string& part) {
+  auto expectError = [](const std::vector<std::string>& files, const std::string& file,
+                        const std::string& part) {
     try {
       exo::loadTrial(files);
       ADD_FAILURE() << "no error for " << files[0];
@@ -137,11 +145,13 @@ TEST(Dispatch, ClearErrors) {
     }
   };
   expectError({kData + "bmclab/c3d_missing.txt"}, kData + "bmclab/c3d_missing.txt", "cannot open");
-  expectError({kData + "c3d/c3d_headers.txt"}, kData + "c3d/c3d_headers.txt", "unknown file format");
+  expectError({kData + "c3d/c3d_headers.txt"}, kData + "c3d/c3d_headers.txt",
+              "unknown file format");
   expectError({kData + "wbds/subjects.csv"}, kData + "wbds/subjects.csv", "no trial file");
-  expectError({kData + "wbds/WBDS27walkO01Cmkr.txt", kData + "bmclab/walk1.trc"}, kData + "bmclab/walk1.trc",
-              "different trial formats");
-  expectError({kData + "opensim-rajagopal/motion_capture_walk.trc", kData + "opensim-rajagopal/grf_walk.xml"},
+  expectError({kData + "wbds/WBDS27walkO01Cmkr.txt", kData + "bmclab/walk1.trc"},
+              kData + "bmclab/walk1.trc", "different trial formats");
+  expectError({kData + "opensim-rajagopal/motion_capture_walk.trc",
+               kData + "opensim-rajagopal/grf_walk.xml"},
               kData + "opensim-rajagopal/grf_walk.xml", "needs its GRF .mot");
   expectError({kData + "nonexistent.trc"}, kData + "nonexistent.trc", "cannot open");
   expectError({}, "", "no input file");
@@ -158,7 +168,7 @@ TEST(Winter, TableA1) {
   EXPECT_EQ(t.markers[0].label, "RIB CAGE");
   EXPECT_EQ(t.markers[7].label, "RIGHT TOE");
   EXPECT_NEAR(t.markerRate, 105 / 1.501, 0.005 * 70);
-  EXPECT_DOUBLE_EQ(t.markers[1].xyz(0, 0), 0.4494);  // RIGHT HIP X of frame 1 (44.94 cm)
+  EXPECT_DOUBLE_EQ(t.markers[1].xyz(0, 0), 0.4494);    // RIGHT HIP X of frame 1 (44.94 cm)
   EXPECT_DOUBLE_EQ(t.markers[7].xyz(105, 1), 0.0452);  // RIGHT TOE Y of frame 106 (4.52 cm)
   EXPECT_DOUBLE_EQ(t.markers[3].xyz(50, 2), 0.0);
 }

@@ -78,8 +78,9 @@ double sideZ(const exo::Trial& t, char side) {
 double nearestFoot(const exo::Trial& t, int f, const exo::Vec3& p, std::string& which) {
   double best = 1e9;
   for (const auto& m : t.markers) {
-    const bool foot = m.label.find("Heel") != std::string::npos || m.label.find("MT") != std::string::npos ||
-                      m.label.find("Toe") != std::string::npos || m.label.find("Ankle") != std::string::npos;
+    const bool foot =
+        m.label.find("Heel") != std::string::npos || m.label.find("MT") != std::string::npos ||
+        m.label.find("Toe") != std::string::npos || m.label.find("Ankle") != std::string::npos;
     if (!foot || !std::isfinite(m.xyz(f, 0))) continue;
     const double d = std::hypot(m.xyz(f, 0) - p.x(), m.xyz(f, 2) - p.z());
     if (d < best) best = d, which = m.label;
@@ -90,8 +91,9 @@ double nearestFoot(const exo::Trial& t, int f, const exo::Vec3& p, std::string& 
 }  // namespace
 
 TEST(Trc, EveryTrcMatchesItsHeader) {
-  for (const char* f : {"bmclab/walk1.trc", "bmclab/walk2.trc", "opensim-rajagopal/motion_capture_walk.trc",
-                        "opensim-rajagopal/static_walk_1.trc"}) {
+  for (const char* f :
+       {"bmclab/walk1.trc", "bmclab/walk2.trc", "opensim-rajagopal/motion_capture_walk.trc",
+        "opensim-rajagopal/static_walk_1.trc"}) {
     SCOPED_TRACE(f);
     const TrcHeader h = trcHeader(kData + f);
     const exo::Trial t = exo::readTrc(kData + f);
@@ -182,10 +184,12 @@ TEST(BmclabForces, HeaderCountsPlatesAndCop) {
         ASSERT_LE(std::abs(p.cop(r, 2) - c.z()), 0.20 + 1e-9) << p.name << " row " << r;
         ASSERT_LT(std::abs(p.freeMoment(r, 1)), 25.0) << p.name << " row " << r;  // N·m after N·mm
         // A foot marker lies within 0.25 m of the COP at that instant (time alignment + frame).
-        const int f = static_cast<int>(std::lround((p.startTime + r / p.rate - t.startTime) * t.markerRate));
+        const int f =
+            static_cast<int>(std::lround((p.startTime + r / p.rate - t.startTime) * t.markerRate));
         if (f >= t.frameCount || r % 15) continue;
         std::string which;
-        EXPECT_LT(nearestFoot(t, f, p.cop.row(r).transpose(), which), 0.25) << p.name << " row " << r;
+        EXPECT_LT(nearestFoot(t, f, p.cop.row(r).transpose(), which), 0.25)
+            << p.name << " row " << r;
       }
       loadedPlates += loaded > 0;
     }
@@ -230,7 +234,8 @@ TEST(OpenSim, MotStoHeaderAndXml) {
 TEST(OpenSim, GroundReactionsOnTheRightFoot) {
   exo::Trial t = exo::readTrc(kData + "opensim-rajagopal/motion_capture_walk.trc");
   const exo::CurveTable c = exo::readMotSto(kData + "opensim-rajagopal/grf_walk.mot");
-  exo::addGroundReactionsFromMot(c, exo::readExternalLoadsXml(kData + "opensim-rajagopal/grf_walk.xml"), t);
+  exo::addGroundReactionsFromMot(
+      c, exo::readExternalLoadsXml(kData + "opensim-rajagopal/grf_walk.xml"), t);
   EXPECT_EQ(t.format, "TRC+MOT");
   ASSERT_EQ(t.plates.size(), 2u);
   for (const auto& p : t.plates) {
@@ -245,7 +250,10 @@ TEST(OpenSim, GroundReactionsOnTheRightFoot) {
       ASSERT_GT(p.force(r, 1), 0.0);
       ASSERT_NEAR(p.cop(r, 1), 0.0, 1e-9);
       ASSERT_LT(std::abs(p.freeMoment(r, 1)), 25.0);
-      ASSERT_NEAR(p.force(r, 1), c.values(r, c.column(std::string("ground_force_") + (side == 'R' ? "r" : "l") + "_vy")), 1e-12);
+      ASSERT_NEAR(
+          p.force(r, 1),
+          c.values(r, c.column(std::string("ground_force_") + (side == 'R' ? "r" : "l") + "_vy")),
+          1e-12);
       if (r % 20) continue;
       const int f = static_cast<int>(std::lround((p.startTime + r / p.rate) * t.markerRate));
       if (f >= t.frameCount) continue;

@@ -17,8 +17,12 @@ namespace {
 const std::string kWbds = std::string(EXO_SHARED_DATA) + "/wbds/";
 const int kSubjects[] = {27, 28, 29, 31, 33, 34, 35, 37, 41, 42};
 
-std::string mkr(int s) { return kWbds + "WBDS" + std::to_string(s) + "walkO01Cmkr.txt"; }
-std::string grf(int s) { return kWbds + "WBDS" + std::to_string(s) + "walkO01Cgrf.txt"; }
+std::string mkr(int s) {
+  return kWbds + "WBDS" + std::to_string(s) + "walkO01Cmkr.txt";
+}
+std::string grf(int s) {
+  return kWbds + "WBDS" + std::to_string(s) + "walkO01Cgrf.txt";
+}
 
 /// Independent reading: header fields and rows of fields (strings), tab separated.
 struct RawTable {
@@ -37,12 +41,16 @@ RawTable raw(const std::string& path) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, '\t')) f.push_back(cell);
-    if (first) t.header = f, first = false;
-    else t.rows.push_back(f);
+    if (first)
+      t.header = f, first = false;
+    else
+      t.rows.push_back(f);
   }
   return t;
 }
-double num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+double num(const std::string& s) {
+  return std::strtod(s.c_str(), nullptr);
+}
 
 struct Interval {
   int first, last;  // 1-based grf frame numbers, inclusive
@@ -51,8 +59,10 @@ std::vector<Interval> loaded(const exo::ForcePlate& p) {
   std::vector<Interval> out;
   for (int r = 0; r < p.force.rows(); ++r) {
     if (p.force(r, 1) > 20.0) {
-      if (out.empty() || out.back().last != r) out.push_back({r + 1, r + 1});
-      else out.back().last = r + 1;
+      if (out.empty() || out.back().last != r)
+        out.push_back({r + 1, r + 1});
+      else
+        out.back().last = r + 1;
     }
   }
   return out;
@@ -97,11 +107,14 @@ TEST(WbdsTrial, EverySubjectOpensWithTheFilesOwnCounts) {
     int nanCount = 0, rawNan = 0;
     for (std::size_t r = 0; r < m.rows.size(); ++r)
       for (std::size_t c = 1; c < m.header.size(); ++c) {
-        const double v = t.markers[(c - 1) / 3].xyz(static_cast<int>(r), static_cast<int>((c - 1) % 3));
+        const double v =
+            t.markers[(c - 1) / 3].xyz(static_cast<int>(r), static_cast<int>((c - 1) % 3));
         const std::string& cell = m.rows[r][c];
         if (cell == "NaN" || cell.empty()) ++rawNan;
-        if (std::isnan(v)) ++nanCount;
-        else ASSERT_NEAR(v, num(cell) * 1e-3, 1e-12) << "row " << r << " col " << m.header[c];
+        if (std::isnan(v))
+          ++nanCount;
+        else
+          ASSERT_NEAR(v, num(cell) * 1e-3, 1e-12) << "row " << r << " col " << m.header[c];
       }
     EXPECT_EQ(nanCount, rawNan);
   }
@@ -151,7 +164,8 @@ TEST(WbdsTrial, EveryLoadedIntervalOfTheManifest) {
     for (int p = 0; p < 5; ++p) {
       std::vector<std::pair<Interval, double>> want;
       const std::string& cell = cells[static_cast<std::size_t>(2 + p)];
-      for (std::size_t pos = 0; (pos = cell.find_first_of("0123456789", pos)) != std::string::npos;) {
+      for (std::size_t pos = 0;
+           (pos = cell.find_first_of("0123456789", pos)) != std::string::npos;) {
         char* end = nullptr;
         const long a = std::strtol(cell.c_str() + pos, &end, 10);
         const long b = std::strtol(end + 1, &end, 10);
@@ -166,7 +180,8 @@ TEST(WbdsTrial, EveryLoadedIntervalOfTheManifest) {
       for (std::size_t i = 0; i < got.size(); ++i) {
         EXPECT_EQ(got[i].first, want[i].first.first) << "plate " << p + 1;
         EXPECT_EQ(got[i].last, want[i].first.last) << "plate " << p + 1;
-        const double peak = pl.force.col(1).segment(got[i].first - 1, got[i].last - got[i].first + 1).maxCoeff();
+        const double peak =
+            pl.force.col(1).segment(got[i].first - 1, got[i].last - got[i].first + 1).maxCoeff();
         EXPECT_NEAR(peak, want[i].second, 0.5) << "plate " << p + 1;
       }
     }
@@ -183,7 +198,8 @@ TEST(WbdsTrial, LoadedCopInsideThePlateAndForceUpward) {
     for (std::size_t p = 0; p < t.plates.size(); ++p) {
       const exo::ForcePlate& pl = t.plates[p];
       // Plate centre = COP of the first unloaded row, independently from the raw text.
-      const double cx = num(g.rows[0][1 + 7 * p + 3]) * 1e-3, cz = num(g.rows[0][1 + 7 * p + 5]) * 1e-3;
+      const double cx = num(g.rows[0][1 + 7 * p + 3]) * 1e-3,
+                   cz = num(g.rows[0][1 + 7 * p + 5]) * 1e-3;
       ASSERT_EQ(num(g.rows[0][1 + 7 * p + 1]), 0.0);
       double xmin = 1e9, xmax = -1e9, zmin = 1e9, zmax = -1e9;
       for (const auto& c : pl.corners) {
@@ -257,8 +273,10 @@ TEST(WbdsCurves, EveryAngAndKntFile) {
         for (std::size_t col = 0; col < c.columns.size(); ++col) {
           const std::string& cell = r.rows[static_cast<std::size_t>(row)][col + 1];
           const double v = c.values(row, static_cast<Eigen::Index>(col));
-          if (cell == "NaN") ASSERT_TRUE(std::isnan(v));
-          else ASSERT_DOUBLE_EQ(v, num(cell));
+          if (cell == "NaN")
+            ASSERT_TRUE(std::isnan(v));
+          else
+            ASSERT_DOUBLE_EQ(v, num(cell));
         }
     }
   }
@@ -279,5 +297,5 @@ TEST(WbdsSubjects, SubjectsCsv) {
   EXPECT_DOUBLE_EQ(subs[0].mass, 79.1);
   EXPECT_EQ(subs[3].sex, exo::Sex::Female);  // 31
   EXPECT_DOUBLE_EQ(subs[3].mass, 46.05);
-  EXPECT_DOUBLE_EQ(subs[9].height, 1.612);   // 42
+  EXPECT_DOUBLE_EQ(subs[9].height, 1.612);  // 42
 }

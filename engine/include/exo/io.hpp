@@ -94,8 +94,8 @@ Trial loadTrial(const std::vector<std::string>& files);
 
 /// What loadTrial would do with a single file, by extension and first bytes: "WBDS-mkr",
 /// "WBDS-grf", "WBDS-curves", "subjects-csv", "trc", "forces", "mot", "external-loads-xml",
-/// "c3d", "csv-trial", "winter-2d", or "" when unknown. Does not throw for unknown content (only for an
-/// unreadable file).
+/// "c3d", "csv-trial", "winter-2d", or "" when unknown. Does not throw for unknown content (only
+/// for an unreadable file).
 std::string detectFormat(const std::string& path);
 
 }  // namespace exo

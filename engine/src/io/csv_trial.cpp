@@ -49,31 +49,43 @@ Trial readCsvTrial(const std::string& path) {
     if (key == "rate") {
       rate = io::requireNumber(val, path, cur.number(), "rate");
       rateLine = cur.number();
-      if (!(rate > 0 && rate <= 1e6)) fail(path, cur.number(), "rate", "absurd rate " + std::to_string(rate));
+      if (!(rate > 0 && rate <= 1e6))
+        fail(path, cur.number(), "rate", "absurd rate " + std::to_string(rate));
     } else if (key == "units") {
       const std::string u = io::lower(val);
-      if (u == "m") scale = 1.0;
-      else if (u == "mm") scale = 1e-3;
-      else fail(path, cur.number(), "units", "unknown unit \"" + std::string(val) + "\" (m or mm)");
+      if (u == "m")
+        scale = 1.0;
+      else if (u == "mm")
+        scale = 1e-3;
+      else
+        fail(path, cur.number(), "units", "unknown unit \"" + std::string(val) + "\" (m or mm)");
     } else if (key == "name") {
       t.name = std::string(val);
     } else if (io::startsWith(key, "corners.")) {
       PendingCorners pc{std::string(io::trim(body.substr(8, eq - 8))), cur.number(), {}};
       io::splitWhitespace(val, f);
-      for (auto x : f) pc.v.push_back(io::requireNumber(x, path, cur.number(), "corners." + pc.plate));
-      if (pc.v.size() != 12) fail(path, cur.number(), "corners." + pc.plate, "expected 12 numbers (4 corners x y z)");
+      for (auto x : f)
+        pc.v.push_back(io::requireNumber(x, path, cur.number(), "corners." + pc.plate));
+      if (pc.v.size() != 12)
+        fail(path, cur.number(), "corners." + pc.plate, "expected 12 numbers (4 corners x y z)");
       corners.push_back(std::move(pc));
     } else if (key == "event") {
       io::splitCsv(val, f);
       if (f.size() != 3) fail(path, cur.number(), "event", "expected event=<R|L>,<IC|TO>,<time s>");
       PendingEvent pe{{}, cur.number()};
       const std::string side = io::lower(f[0]), kind = io::lower(f[1]);
-      if (side == "r" || side == "right") pe.e.side = Side::Right;
-      else if (side == "l" || side == "left") pe.e.side = Side::Left;
-      else fail(path, cur.number(), "event", "side must be R or L (\"" + std::string(f[0]) + "\")");
-      if (kind == "ic" || kind == "hs") pe.e.kind = GaitEvent::Kind::InitialContact;
-      else if (kind == "to") pe.e.kind = GaitEvent::Kind::ToeOff;
-      else fail(path, cur.number(), "event", "kind must be IC or TO (\"" + std::string(f[1]) + "\")");
+      if (side == "r" || side == "right")
+        pe.e.side = Side::Right;
+      else if (side == "l" || side == "left")
+        pe.e.side = Side::Left;
+      else
+        fail(path, cur.number(), "event", "side must be R or L (\"" + std::string(f[0]) + "\")");
+      if (kind == "ic" || kind == "hs")
+        pe.e.kind = GaitEvent::Kind::InitialContact;
+      else if (kind == "to")
+        pe.e.kind = GaitEvent::Kind::ToeOff;
+      else
+        fail(path, cur.number(), "event", "kind must be IC or TO (\"" + std::string(f[1]) + "\")");
       pe.e.time = io::requireNumber(f[2], path, cur.number(), "event");
       pe.e.source = "file";
       events.push_back(pe);
@@ -96,7 +108,8 @@ Trial readCsvTrial(const std::string& path) {
   };
   std::vector<MarkerCols> markers;
   std::vector<PlateCols> plates;
-  static const char* kPlateSuffix[9] = {"_Fx", "_Fy", "_Fz", "_COPx", "_COPy", "_COPz", "_Tx", "_Ty", "_Tz"};
+  static const char* kPlateSuffix[9] = {"_Fx",   "_Fy", "_Fz", "_COPx", "_COPy",
+                                        "_COPz", "_Tx", "_Ty", "_Tz"};
   static const char* kMarkerSuffix[3] = {"_X", "_Y", "_Z"};
   for (std::size_t i = 1; i < cols.size(); ++i) {
     const std::string& c = cols[i];
@@ -105,7 +118,8 @@ Trial readCsvTrial(const std::string& path) {
       if (cols[j] == c) fail(path, headerLine, c, "column name appears twice");
     bool done = false;
     for (int k = 0; k < 9 && !done; ++k) {
-      if (!io::endsWith(c, kPlateSuffix[k]) || c.size() == std::string_view(kPlateSuffix[k]).size()) continue;
+      if (!io::endsWith(c, kPlateSuffix[k]) || c.size() == std::string_view(kPlateSuffix[k]).size())
+        continue;
       const std::string name = c.substr(0, c.size() - std::string_view(kPlateSuffix[k]).size());
       PlateCols* pc = nullptr;
       for (auto& p : plates)
@@ -124,8 +138,7 @@ Trial readCsvTrial(const std::string& path) {
       mc->c[k] = static_cast<int>(i);
       done = true;
     }
-    if (!done)
-      fail(path, headerLine, c, "column is neither <marker>_X/_Y/_Z nor <plate>_Fx.._Tz");
+    if (!done) fail(path, headerLine, c, "column is neither <marker>_X/_Y/_Z nor <plate>_Fx.._Tz");
   }
   for (const auto& m : markers)
     for (int k = 0; k < 3; ++k)
@@ -147,7 +160,8 @@ Trial readCsvTrial(const std::string& path) {
     io::splitDelim(line, ',', f);
     if (f.size() != nc)
       fail(path, cur.number(), f.size() < nc ? cols[f.size()] : "column " + std::to_string(nc + 1),
-           "ragged row: " + std::to_string(f.size()) + " fields, the header has " + std::to_string(nc));
+           "ragged row: " + std::to_string(f.size()) + " fields, the header has " +
+               std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
       double v = 0;
       const io::Cell k = io::parseCell(f[c], v);
@@ -163,13 +177,16 @@ Trial readCsvTrial(const std::string& path) {
   const int n = static_cast<int>(lineOf.size());
   if (n == 0) fail(path, headerLine + 1, "", "no data rows");
   for (int r = 1; r < n; ++r)
-    if (!(cells[r * nc] > cells[(r - 1) * nc])) fail(path, lineOf[r], cols[0], "time does not increase");
+    if (!(cells[r * nc] > cells[(r - 1) * nc]))
+      fail(path, lineOf[r], cols[0], "time does not increase");
   if (n > 1) {
     const double est = (n - 1) / (cells[(n - 1) * nc] - cells[0]);
-    if (rate == 0) rate = io::snapRate(est);
+    if (rate == 0)
+      rate = io::snapRate(est);
     else if (std::abs(est - rate) > 0.02 * rate)
-      fail(path, rateLine, "rate", "rate=" + std::to_string(rate) + " but the time column steps at " +
-                                       std::to_string(est) + " Hz");
+      fail(path, rateLine, "rate",
+           "rate=" + std::to_string(rate) + " but the time column steps at " + std::to_string(est) +
+               " Hz");
   } else if (rate == 0) {
     fail(path, lineOf[0], "rate", "a single row and no '# rate=' line: the rate is unknown");
   }
@@ -181,9 +198,11 @@ Trial readCsvTrial(const std::string& path) {
     mk.label = m.label;
     mk.xyz.resize(n, 3);
     for (int r = 0; r < n; ++r) {
-      const double x = cells[r * nc + m.c[0]], y = cells[r * nc + m.c[1]], z = cells[r * nc + m.c[2]];
+      const double x = cells[r * nc + m.c[0]], y = cells[r * nc + m.c[1]],
+                   z = cells[r * nc + m.c[2]];
       const bool missing = std::isnan(x) || std::isnan(y) || std::isnan(z);
-      mk.xyz.row(r) << (missing ? kNaN : x * scale), (missing ? kNaN : y * scale), (missing ? kNaN : z * scale);
+      mk.xyz.row(r) << (missing ? kNaN : x * scale), (missing ? kNaN : y * scale),
+          (missing ? kNaN : z * scale);
     }
     t.markers.push_back(std::move(mk));
   }
@@ -208,11 +227,14 @@ Trial readCsvTrial(const std::string& path) {
     for (auto& p : t.plates)
       if (p.name == pc.plate) pl = &p;
     if (!pl) fail(path, pc.line, "corners." + pc.plate, "no plate columns named " + pc.plate);
-    for (int k = 0; k < 4; ++k) pl->corners.emplace_back(pc.v[3 * k] * scale, pc.v[3 * k + 1] * scale, pc.v[3 * k + 2] * scale);
+    for (int k = 0; k < 4; ++k)
+      pl->corners.emplace_back(pc.v[3 * k] * scale, pc.v[3 * k + 1] * scale,
+                               pc.v[3 * k + 2] * scale);
   }
   for (const auto& pe : events) {
     if (pe.e.time < t.startTime - 1e-9 || pe.e.time > t.timeOf(n - 1) + 1e-9)
-      fail(path, pe.line, "event", "event time " + std::to_string(pe.e.time) + " s outside the trial");
+      fail(path, pe.line, "event",
+           "event time " + std::to_string(pe.e.time) + " s outside the trial");
     t.events.push_back(pe.e);
   }
   return t;

@@ -53,11 +53,13 @@ std::string detectFormat(const std::string& path) {
   if (ext == ".trc" || io::startsWith(h, "PathFileType")) return "trc";
   if (ext == ".forces" || io::startsWith(io::trim(h), "[Force Data]")) return "forces";
   if (ext == ".mot" || ext == ".sto") return "mot";
-  if (ext == ".xml") return h.find("<ExternalLoads") != std::string::npos ? "external-loads-xml" : "";
+  if (ext == ".xml")
+    return h.find("<ExternalLoads") != std::string::npos ? "external-loads-xml" : "";
   if (ext == ".txt") {
     const std::string l = firstLine(h, false);
     if (io::startsWith(l, "Time\t") || io::startsWith(l, "Time ")) {
-      if (l.find("Fx1") != std::string::npos && l.find("COPx1") != std::string::npos) return "WBDS-grf";
+      if (l.find("Fx1") != std::string::npos && l.find("COPx1") != std::string::npos)
+        return "WBDS-grf";
       if (l.find("Moment") != std::string::npos || l.find("Angle") != std::string::npos ||
           l.find("GRF") != std::string::npos)
         return "WBDS-curves";
@@ -70,7 +72,8 @@ std::string detectFormat(const std::string& path) {
   if (ext == ".csv") {
     const std::string l = io::lower(firstLine(h, true));
     if (io::startsWith(l, "time,") || l == "time") return "csv-trial";
-    if ((io::startsWith(l, "subject") || io::startsWith(l, "id")) && l.find("mass") != std::string::npos)
+    if ((io::startsWith(l, "subject") || io::startsWith(l, "id")) &&
+        l.find("mass") != std::string::npos)
       return "subjects-csv";
     return "";
   }
@@ -80,16 +83,16 @@ std::string detectFormat(const std::string& path) {
   return "";
 }
 
-
 Trial loadTrial(const std::vector<std::string>& files) {
   if (files.empty()) throw InputError({"", -1, -1, -1, ""}, "no input file given");
   std::vector<std::string> kinds;
   for (const auto& f : files) {
     const std::string k = detectFormat(f);
     if (k.empty())
-      throw InputError({f, -1, -1, -1, ""},
-                       "unknown file format (expected WBDS *mkr.txt/*grf.txt, .trc, .forces, .mot/.sto, "
-                       "ExternalLoads .xml, .c3d or the project's .csv)");
+      throw InputError(
+          {f, -1, -1, -1, ""},
+          "unknown file format (expected WBDS *mkr.txt/*grf.txt, .trc, .forces, .mot/.sto, "
+          "ExternalLoads .xml, .c3d or the project's .csv)");
     kinds.push_back(k);
   }
   auto take = [&](const std::string& kind) {
@@ -99,13 +102,17 @@ Trial loadTrial(const std::vector<std::string>& files) {
     return r;
   };
   auto tooMany = [&](const std::vector<std::string>& v, const char* what) {
-    if (v.size() > 1) throw InputError({v[1], -1, -1, -1, ""}, std::string("more than one ") + what + " file given");
+    if (v.size() > 1)
+      throw InputError({v[1], -1, -1, -1, ""},
+                       std::string("more than one ") + what + " file given");
   };
   const auto c3d = take("c3d"), mkr = take("WBDS-mkr"), grf = take("WBDS-grf"), trc = take("trc"),
              forces = take("forces"), mot = take("mot"), xml = take("external-loads-xml"),
-             csv = take("csv-trial"), winter = take("winter-2d"), curves = take("WBDS-curves"), subjects = take("subjects-csv");
+             csv = take("csv-trial"), winter = take("winter-2d"), curves = take("WBDS-curves"),
+             subjects = take("subjects-csv");
   for (auto* v : {&c3d, &mkr, &grf, &trc, &forces, &mot, &xml, &csv, &winter}) tooMany(*v, "such");
-  const int primaries = static_cast<int>(!c3d.empty()) + static_cast<int>(!mkr.empty() || !grf.empty()) +
+  const int primaries = static_cast<int>(!c3d.empty()) +
+                        static_cast<int>(!mkr.empty() || !grf.empty()) +
                         static_cast<int>(!trc.empty()) + static_cast<int>(!csv.empty()) +
                         static_cast<int>(!winter.empty());
   if (primaries > 1)
@@ -113,15 +120,18 @@ Trial loadTrial(const std::vector<std::string>& files) {
 
   Trial t;
   if (!c3d.empty()) {
-    if (files.size() > 1) throw InputError({files[1], -1, -1, -1, ""}, "a .c3d trial takes no other file");
+    if (files.size() > 1)
+      throw InputError({files[1], -1, -1, -1, ""}, "a .c3d trial takes no other file");
     t = readC3d(c3d[0]);
   } else if (!mkr.empty() || !grf.empty()) {
     std::string m = mkr.empty() ? "" : mkr[0], g = grf.empty() ? "" : grf[0];
     if (m.empty()) {
       const std::string b = io::baseName(g);
-      const std::string guess = io::endsWith(b, "grf.txt") ? sibling(g, b.substr(0, b.size() - 7) + "mkr.txt") : "";
+      const std::string guess =
+          io::endsWith(b, "grf.txt") ? sibling(g, b.substr(0, b.size() - 7) + "mkr.txt") : "";
       if (guess.empty() || !exists(guess))
-        throw InputError({g, -1, -1, -1, ""}, "a WBDS grf file needs its mkr file (not found beside it)");
+        throw InputError({g, -1, -1, -1, ""},
+                         "a WBDS grf file needs its mkr file (not found beside it)");
       m = guess;
     }
     if (g.empty()) {
@@ -142,11 +152,15 @@ Trial loadTrial(const std::vector<std::string>& files) {
     std::string x = xml.empty() ? "" : xml[0];
     if (fo.empty() && mo.empty()) {
       const std::string s = sibling(trc[0], io::stem(trc[0]));
-      if (exists(s + ".forces")) fo = s + ".forces";
-      else if (exists(s + ".mot")) mo = s + ".mot";
+      if (exists(s + ".forces"))
+        fo = s + ".forces";
+      else if (exists(s + ".mot"))
+        mo = s + ".mot";
     }
     if (!fo.empty()) {
-      if (!x.empty()) throw InputError({x, -1, -1, -1, ""}, "an ExternalLoads .xml goes with a .mot, not a .forces");
+      if (!x.empty())
+        throw InputError({x, -1, -1, -1, ""},
+                         "an ExternalLoads .xml goes with a .mot, not a .forces");
       readBmclabForces(fo, t);
     } else if (!mo.empty()) {
       const CurveTable table = readMotSto(mo);
@@ -161,8 +175,9 @@ Trial loadTrial(const std::vector<std::string>& files) {
       } else {
         loads = externalLoadsFromColumns(table);
         if (loads.empty())
-          throw InputError({mo, -1, -1, -1, ""},
-                           "no ground-reaction columns (<id>vx/vy/vz, <id>px/py/pz) and no ExternalLoads .xml");
+          throw InputError(
+              {mo, -1, -1, -1, ""},
+              "no ground-reaction columns (<id>vx/vy/vz, <id>px/py/pz) and no ExternalLoads .xml");
         t.warnings.push_back(mo + ": no ExternalLoads .xml; loads inferred from the column names");
       }
       addGroundReactionsFromMot(table, loads, t);
@@ -174,11 +189,13 @@ Trial loadTrial(const std::vector<std::string>& files) {
       throw InputError({files[1], -1, -1, -1, ""}, "a .csv trial takes no other trial file");
     t = readCsvTrial(csv[0]);
   } else if (!winter.empty()) {
-    if (files.size() > 1) throw InputError({files[1], -1, -1, -1, ""}, "a Winter table takes no other file");
+    if (files.size() > 1)
+      throw InputError({files[1], -1, -1, -1, ""}, "a Winter table takes no other file");
     t = readWinterTable(winter[0]);
   } else {
-    throw InputError({files[0], -1, -1, -1, ""},
-                     "no trial file among the inputs (a marker file: WBDS *mkr.txt, .trc, .c3d or .csv)");
+    throw InputError(
+        {files[0], -1, -1, -1, ""},
+        "no trial file among the inputs (a marker file: WBDS *mkr.txt, .trc, .c3d or .csv)");
   }
   for (const auto& c : curves) {
     t.curves.push_back(readWbdsCurves(c));
@@ -196,7 +213,8 @@ Trial loadTrial(const std::vector<std::string>& files) {
     for (const auto& s : subs)
       if (s.id == id || (subs.size() == 1)) t.subject = s;
     if (!t.subject)
-      throw InputError({subjects[0], -1, -1, -1, "Subject"}, "no row for the trial's subject '" + id + "'");
+      throw InputError({subjects[0], -1, -1, -1, "Subject"},
+                       "no row for the trial's subject '" + id + "'");
     t.files.push_back(subjects[0]);
   }
   return t;

@@ -28,12 +28,16 @@ void readBmclabForces(const std::string& path, Trial& into) {
     if (s.front() == '#') break;
     const auto eq = s.find('=');
     if (eq == std::string_view::npos)
-      fail(path, cur.number(), std::string(s.substr(0, 20)), "expected key=value or the #Sample label row");
+      fail(path, cur.number(), std::string(s.substr(0, 20)),
+           "expected key=value or the #Sample label row");
     const std::string key(io::trim(s.substr(0, eq)));
     const std::string_view val = s.substr(eq + 1);
-    if (key == "NumberOfForcePlates") nPlates = io::requireNumber(val, path, cur.number(), key), keyLine[0] = cur.number();
-    else if (key == "SampleRate") rate = io::requireNumber(val, path, cur.number(), key), keyLine[1] = cur.number();
-    else if (key == "NumberOfSamples") nSamples = io::requireNumber(val, path, cur.number(), key), keyLine[2] = cur.number();
+    if (key == "NumberOfForcePlates")
+      nPlates = io::requireNumber(val, path, cur.number(), key), keyLine[0] = cur.number();
+    else if (key == "SampleRate")
+      rate = io::requireNumber(val, path, cur.number(), key), keyLine[1] = cur.number();
+    else if (key == "NumberOfSamples")
+      nSamples = io::requireNumber(val, path, cur.number(), key), keyLine[2] = cur.number();
   }
   if (!sawHeader && nPlates < 0) fail(path, 1, "[Force Data]", "not a .forces file");
   if (nPlates < 1 || nPlates > 64 || nPlates != std::floor(nPlates))
@@ -47,7 +51,8 @@ void readBmclabForces(const std::string& path, Trial& into) {
   const int np = static_cast<int>(nPlates);
   const std::size_t nc = 1 + 7 * static_cast<std::size_t>(np);
   if (f.size() != nc)
-    fail(path, labelLine, f.size() < nc ? "FX" + std::to_string((f.size() - 1) / 7 + 1) : std::string(f[nc]),
+    fail(path, labelLine,
+         f.size() < nc ? "FX" + std::to_string((f.size() - 1) / 7 + 1) : std::string(f[nc]),
          "label row has " + std::to_string(f.size()) + " columns; " + std::to_string(np) +
              " plates need " + std::to_string(nc));
   std::vector<std::string> header(f.begin(), f.end());
@@ -66,11 +71,14 @@ void readBmclabForces(const std::string& path, Trial& into) {
     io::splitDelim(line, '\t', f);
     while (f.size() > nc && f.back().empty()) f.pop_back();
     if (f.size() != nc)
-      fail(path, cur.number(), f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
-           "ragged row: " + std::to_string(f.size()) + " fields, the label row has " + std::to_string(nc));
+      fail(path, cur.number(),
+           f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
+           "ragged row: " + std::to_string(f.size()) + " fields, the label row has " +
+               std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
       const double v = io::requireNumber(f[c], path, cur.number(), header[c]);
-      if (std::abs(v) > 1e7) fail(path, cur.number(), header[c], "absurd value " + std::to_string(v));
+      if (std::abs(v) > 1e7)
+        fail(path, cur.number(), header[c], "absurd value " + std::to_string(v));
       cells.push_back(v);
     }
     lineOf.push_back(cur.number());
@@ -79,8 +87,9 @@ void readBmclabForces(const std::string& path, Trial& into) {
   if (n == 0) fail(path, labelLine + 1, "", "no data rows");
   if (n != static_cast<int>(nSamples))
     fail(path, lineOf.back(), "NumberOfSamples",
-         "the header announces " + std::to_string(static_cast<long>(nSamples)) + " samples but the file has " +
-             std::to_string(n) + (n < nSamples ? " (truncated file?)" : ""));
+         "the header announces " + std::to_string(static_cast<long>(nSamples)) +
+             " samples but the file has " + std::to_string(n) +
+             (n < nSamples ? " (truncated file?)" : ""));
   for (int r = 1; r < n; ++r)
     if (cells[r * nc] != cells[(r - 1) * nc] + 1)
       fail(path, lineOf[r], header[0], "sample numbers are not consecutive");
@@ -89,7 +98,8 @@ void readBmclabForces(const std::string& path, Trial& into) {
   double maxCop = 0;
   for (int r = 0; r < n; ++r)
     for (int p = 0; p < np; ++p)
-      for (int k = 3; k < 6; ++k) maxCop = std::max(maxCop, std::abs(cells[r * nc + 1 + 7 * p + k]));
+      for (int k = 3; k < 6; ++k)
+        maxCop = std::max(maxCop, std::abs(cells[r * nc + 1 + 7 * p + k]));
   const double copScale = maxCop > 20.0 ? 1e-3 : 1.0;
   const io::AxisChange change = io::appliedAxisChange(into);
   const double start = (cells[0] - 1) / rate + (into.frameCount > 0 ? into.startTime : 0.0);
@@ -97,7 +107,8 @@ void readBmclabForces(const std::string& path, Trial& into) {
     const double spanM = into.frameCount / into.markerRate, spanF = n / rate;
     if (std::abs(spanM - spanF) > 0.05 * spanM)
       fail(path, labelLine, "NumberOfSamples",
-           "the plates cover " + std::to_string(spanF) + " s but the markers " + std::to_string(spanM) + " s");
+           "the plates cover " + std::to_string(spanF) + " s but the markers " +
+               std::to_string(spanM) + " s");
   }
   into.files.push_back(path);
   for (int p = 0; p < np; ++p) {
@@ -126,8 +137,8 @@ void readBmclabForces(const std::string& path, Trial& into) {
     const bool nmm = !(maxFy > 20.0 && maxMz / maxFy <= 0.5);
     if (nmm) pl.freeMoment.col(1) *= 1e-3;
     if (maxMz > 0)
-      into.warnings.push_back(path + ": " + pl.name + " free moment MZ read as " + (nmm ? "N.mm" : "N.m") +
-                              " about the vertical (Y)");
+      into.warnings.push_back(path + ": " + pl.name + " free moment MZ read as " +
+                              (nmm ? "N.mm" : "N.m") + " about the vertical (Y)");
     if (haveCentre)
       for (const auto& [dx, dz] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
         pl.corners.push_back(centre + Vec3(dx * 0.30, 0.0, dz * 0.20));

@@ -27,30 +27,46 @@ CurveTable readMotSto(const std::string& path) {
     if (eq == std::string_view::npos) continue;  // the table name or free text
     const std::string key = io::lower(io::trim(s.substr(0, eq)));
     const std::string_view val = io::trim(s.substr(eq + 1));
-    if (key == "nrows" || key == "datarows") nRows = io::requireNumber(val, path, cur.number(), std::string(io::trim(s.substr(0, eq)))), nRowsLine = cur.number();
-    else if (key == "ncolumns" || key == "datacolumns") nCols = io::requireNumber(val, path, cur.number(), std::string(io::trim(s.substr(0, eq)))), nColsLine = cur.number();
+    if (key == "nrows" || key == "datarows")
+      nRows = io::requireNumber(val, path, cur.number(), std::string(io::trim(s.substr(0, eq)))),
+      nRowsLine = cur.number();
+    else if (key == "ncolumns" || key == "datacolumns")
+      nCols = io::requireNumber(val, path, cur.number(), std::string(io::trim(s.substr(0, eq)))),
+      nColsLine = cur.number();
     else if (key == "indegrees") {
       const std::string v = io::lower(val);
-      if (v == "yes" || v == "true" || v == "1") inDegrees = true;
-      else if (v == "no" || v == "false" || v == "0") inDegrees = false;
-      else fail(path, cur.number(), "inDegrees", "expected yes or no (\"" + std::string(val) + "\")");
+      if (v == "yes" || v == "true" || v == "1")
+        inDegrees = true;
+      else if (v == "no" || v == "false" || v == "0")
+        inDegrees = false;
+      else
+        fail(path, cur.number(), "inDegrees", "expected yes or no (\"" + std::string(val) + "\")");
     }
   }
-  if (!ended) fail(path, cur.number(), "endheader", "no endheader line (not an OpenSim .mot/.sto, or truncated)");
-  if (nRows > 1e8 || (nRows >= 0 && nRows != std::floor(nRows))) fail(path, nRowsLine, "nRows", "absurd row count");
-  if (nCols > 1e5 || (nCols >= 0 && nCols != std::floor(nCols))) fail(path, nColsLine, "nColumns", "absurd column count");
-  if (!cur.nextNonBlank(line)) fail(path, cur.number() + 1, "time", "no column label row after endheader");
+  if (!ended)
+    fail(path, cur.number(), "endheader",
+         "no endheader line (not an OpenSim .mot/.sto, or truncated)");
+  if (nRows > 1e8 || (nRows >= 0 && nRows != std::floor(nRows)))
+    fail(path, nRowsLine, "nRows", "absurd row count");
+  if (nCols > 1e5 || (nCols >= 0 && nCols != std::floor(nCols)))
+    fail(path, nColsLine, "nColumns", "absurd column count");
+  if (!cur.nextNonBlank(line))
+    fail(path, cur.number() + 1, "time", "no column label row after endheader");
   const std::int64_t labelLine = cur.number();
-  if (line.find('\t') != std::string_view::npos) io::splitDelim(line, '\t', f);
-  else io::splitWhitespace(line, f);
+  if (line.find('\t') != std::string_view::npos)
+    io::splitDelim(line, '\t', f);
+  else
+    io::splitWhitespace(line, f);
   while (!f.empty() && f.back().empty()) f.pop_back();
   std::vector<std::string> header(f.begin(), f.end());
   if (header.size() < 2) fail(path, labelLine, "time", "fewer than 2 columns");
   for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i].empty()) fail(path, labelLine, "column " + std::to_string(i + 1), "empty column label");
+    if (header[i].empty())
+      fail(path, labelLine, "column " + std::to_string(i + 1), "empty column label");
   if (nCols >= 0 && static_cast<std::size_t>(nCols) != header.size())
-    fail(path, nColsLine, "nColumns", "header says " + std::to_string(static_cast<long>(nCols)) +
-                                          " columns but the label row has " + std::to_string(header.size()));
+    fail(path, nColsLine, "nColumns",
+         "header says " + std::to_string(static_cast<long>(nCols)) +
+             " columns but the label row has " + std::to_string(header.size()));
   const std::size_t nc = header.size();
   std::vector<double> cells;
   std::vector<std::int64_t> lineOf;
@@ -59,8 +75,10 @@ CurveTable readMotSto(const std::string& path) {
     if (io::isBlank(line)) continue;
     io::splitWhitespace(line, f);
     if (f.size() != nc)
-      fail(path, cur.number(), f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
-           "ragged row: " + std::to_string(f.size()) + " fields, the label row has " + std::to_string(nc));
+      fail(path, cur.number(),
+           f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
+           "ragged row: " + std::to_string(f.size()) + " fields, the label row has " +
+               std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
       double v = 0;
       const io::Cell k = io::parseCell(f[c], v);
@@ -73,11 +91,12 @@ CurveTable readMotSto(const std::string& path) {
   const int n = static_cast<int>(lineOf.size());
   if (n == 0) fail(path, labelLine + 1, "", "no data rows");
   if (nRows >= 0 && n != static_cast<int>(nRows))
-    fail(path, lineOf.back(), "nRows", "header says " + std::to_string(static_cast<long>(nRows)) +
-                                           " rows but the file has " + std::to_string(n) +
-                                           (n < nRows ? " (truncated file?)" : ""));
+    fail(path, lineOf.back(), "nRows",
+         "header says " + std::to_string(static_cast<long>(nRows)) + " rows but the file has " +
+             std::to_string(n) + (n < nRows ? " (truncated file?)" : ""));
   for (int r = 1; r < n; ++r)
-    if (!(cells[r * nc] > cells[(r - 1) * nc])) fail(path, lineOf[r], header[0], "time does not increase");
+    if (!(cells[r * nc] > cells[(r - 1) * nc]))
+      fail(path, lineOf[r], header[0], "time does not increase");
   for (std::size_t c = 1; c < nc; ++c) {
     bool any = false;
     for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[r * nc + c]);
@@ -92,7 +111,8 @@ CurveTable readMotSto(const std::string& path) {
   ct.values.resize(n, static_cast<Eigen::Index>(nc - 1));
   for (int r = 0; r < n; ++r) {
     ct.abscissa(r) = cells[r * nc];
-    for (std::size_t c = 1; c < nc; ++c) ct.values(r, static_cast<Eigen::Index>(c - 1)) = cells[r * nc + c];
+    for (std::size_t c = 1; c < nc; ++c)
+      ct.values(r, static_cast<Eigen::Index>(c - 1)) = cells[r * nc + c];
   }
   return ct;
 }
@@ -100,7 +120,9 @@ CurveTable readMotSto(const std::string& path) {
 namespace {
 
 std::int64_t lineAt(const std::string& buf, std::size_t offset) {
-  return 1 + std::count(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(std::min(offset, buf.size())), '\n');
+  return 1 + std::count(buf.begin(),
+                        buf.begin() + static_cast<std::ptrdiff_t>(std::min(offset, buf.size())),
+                        '\n');
 }
 
 /// Text of the first <tag>...</tag> inside [b, e) of buf, trimmed; "" when absent.
@@ -111,7 +133,8 @@ bool childText(const std::string& buf, std::size_t b, std::size_t e, const std::
   if (p == std::string::npos || p >= e) {
     const std::size_t selfClosing = buf.find("<" + tag + "/>", b);
     const std::size_t selfClosing2 = buf.find("<" + tag + " />", b);
-    if ((selfClosing != std::string::npos && selfClosing < e) || (selfClosing2 != std::string::npos && selfClosing2 < e)) {
+    if ((selfClosing != std::string::npos && selfClosing < e) ||
+        (selfClosing2 != std::string::npos && selfClosing2 < e)) {
       out.clear();
       return true;
     }
@@ -138,7 +161,9 @@ std::vector<ExternalLoad> readExternalLoadsXml(const std::string& path) {
   }
   if (io::trim(buf).front() != '<') fail(path, 1, "", "not an XML file");
   const std::size_t root = buf.find("<ExternalLoads");
-  if (root == std::string::npos) fail(path, 1, "ExternalLoads", "no <ExternalLoads> element (not an OpenSim ExternalLoads file)");
+  if (root == std::string::npos)
+    fail(path, 1, "ExternalLoads",
+         "no <ExternalLoads> element (not an OpenSim ExternalLoads file)");
   if (buf.find("</ExternalLoads>", root) == std::string::npos)
     fail(path, lineAt(buf, root), "ExternalLoads", "no closing </ExternalLoads> (truncated file?)");
   std::vector<ExternalLoad> out;
@@ -150,7 +175,8 @@ std::vector<ExternalLoad> readExternalLoadsXml(const std::string& path) {
     const std::size_t tagEnd = buf.find('>', p);
     if (tagEnd == std::string::npos) fail(path, ln, "ExternalForce", "unterminated start tag");
     const std::size_t e = buf.find("</ExternalForce>", tagEnd);
-    if (e == std::string::npos) fail(path, ln, "ExternalForce", "no closing </ExternalForce> (truncated file?)");
+    if (e == std::string::npos)
+      fail(path, ln, "ExternalForce", "no closing </ExternalForce> (truncated file?)");
     ExternalLoad l;
     const std::string head = buf.substr(p, tagEnd - p);
     const std::size_t na = head.find("name=\"");
@@ -198,14 +224,16 @@ std::vector<ExternalLoad> externalLoadsFromColumns(const CurveTable& mot) {
     const std::string id = c.substr(0, c.size() - 1);      // "..._v"
     const std::string base = id.substr(0, id.size() - 1);  // "..._"
     if (mot.column(id + "y") < 0 || mot.column(id + "z") < 0) continue;
-    if (mot.column(base + "px") < 0 || mot.column(base + "py") < 0 || mot.column(base + "pz") < 0) continue;
+    if (mot.column(base + "px") < 0 || mot.column(base + "py") < 0 || mot.column(base + "pz") < 0)
+      continue;
     ExternalLoad l;
     l.forceIdentifier = id;
     l.pointIdentifier = base + "p";
     std::string torque = base;
     const auto pos = torque.find("force");
     if (pos != std::string::npos) torque.replace(pos, 5, "torque");
-    if (mot.column(torque + "x") >= 0 && mot.column(torque + "y") >= 0 && mot.column(torque + "z") >= 0)
+    if (mot.column(torque + "x") >= 0 && mot.column(torque + "y") >= 0 &&
+        mot.column(torque + "z") >= 0)
       l.torqueIdentifier = torque;
     std::string side = base;
     while (!side.empty() && side.back() == '_') side.pop_back();
@@ -228,11 +256,14 @@ void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<External
   for (int r = 1; r < n; ++r) {
     const double step = mot.abscissa(r) - mot.abscissa(r - 1);
     if (std::abs(step * rate - 1.0) > 0.5)
-      throw InputError({file, -1, r, -1, "time"}, "non-uniform time step " + std::to_string(step) + " s");
+      throw InputError({file, -1, r, -1, "time"},
+                       "non-uniform time step " + std::to_string(step) + " s");
   }
   auto col = [&](const std::string& name, const std::string& loadName) {
     const int c = mot.column(name);
-    if (c < 0) throw InputError({file, -1, -1, -1, name}, "column missing (needed by external load '" + loadName + "')");
+    if (c < 0)
+      throw InputError({file, -1, -1, -1, name},
+                       "column missing (needed by external load '" + loadName + "')");
     return c;
   };
   const io::AxisChange change = io::appliedAxisChange(into);
@@ -258,12 +289,15 @@ void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<External
       for (int k = 0; k < 3; ++k) {
         const double F = mot.values(r, cf[k]), P = mot.values(r, cp[k]);
         const double T = ct[k] >= 0 ? mot.values(r, ct[k]) : 0.0;
-        const std::string& bad = std::isnan(F) ? mot.columns[static_cast<std::size_t>(cf[k])]
+        const std::string& bad = std::isnan(F)   ? mot.columns[static_cast<std::size_t>(cf[k])]
                                  : std::isnan(P) ? mot.columns[static_cast<std::size_t>(cp[k])]
                                  : std::isnan(T) ? mot.columns[static_cast<std::size_t>(ct[k])]
                                                  : std::string();
-        if (!bad.empty()) throw InputError({file, -1, r, -1, bad}, "NaN in a ground reaction column");
-        if (std::abs(F) > 1e5) throw InputError({file, -1, r, -1, mot.columns[static_cast<std::size_t>(cf[k])]}, "absurd force " + std::to_string(F) + " N");
+        if (!bad.empty())
+          throw InputError({file, -1, r, -1, bad}, "NaN in a ground reaction column");
+        if (std::abs(F) > 1e5)
+          throw InputError({file, -1, r, -1, mot.columns[static_cast<std::size_t>(cf[k])]},
+                           "absurd force " + std::to_string(F) + " N");
         pl.force(r, k) = F;
         pl.cop(r, k) = P;
         pl.freeMoment(r, k) = T;
@@ -286,7 +320,8 @@ void addGroundReactionsFromMot(const CurveTable& mot, const std::vector<External
     io::applyAxisChange(pl, change);
     into.plates.push_back(std::move(pl));
   }
-  if (std::find(into.files.begin(), into.files.end(), file) == into.files.end()) into.files.push_back(file);
+  if (std::find(into.files.begin(), into.files.end(), file) == into.files.end())
+    into.files.push_back(file);
   if (into.format == "TRC") into.format = "TRC+MOT";
 }
 

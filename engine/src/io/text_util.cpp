@@ -45,7 +45,9 @@ bool LineCursor::nextNonBlank(std::string_view& line) {
   return false;
 }
 
-static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+static bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 std::string_view trim(std::string_view s) {
   std::size_t b = 0, e = s.size();
@@ -54,7 +56,9 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, e - b);
 }
 
-bool isBlank(std::string_view s) { return trim(s).empty(); }
+bool isBlank(std::string_view s) {
+  return trim(s).empty();
+}
 
 void splitDelim(std::string_view line, char delim, std::vector<std::string_view>& out) {
   out.clear();
@@ -162,11 +166,14 @@ double requireNumber(std::string_view s, const std::string& file, std::int64_t l
                      const std::string& field) {
   double v = 0;
   switch (parseCell(s, v)) {
-    case Cell::Number: return v;
+    case Cell::Number:
+      return v;
     case Cell::Missing:
-      fail(file, line, field, trim(s).empty() ? "empty field (a number is required)"
-                                              : "missing value (a number is required)");
-    case Cell::Bad: break;
+      fail(file, line, field,
+           trim(s).empty() ? "empty field (a number is required)"
+                           : "missing value (a number is required)");
+    case Cell::Bad:
+      break;
   }
   fail(file, line, field, notANumber(trim(s)));
 }
@@ -213,7 +220,9 @@ bool isPelvisLabel(const std::string& label) {
   return false;
 }
 
-bool isAsis(const std::string& l) { return l.find("asi") != std::string::npos; }
+bool isAsis(const std::string& l) {
+  return l.find("asi") != std::string::npos;
+}
 bool isPsis(const std::string& l) {
   return l.find("psi") != std::string::npos || l.find("sacr") != std::string::npos || l == "s2";
 }
@@ -258,7 +267,8 @@ Eigen::Vector3d meanOverFrames(const Marker& m, bool& ok) {
   long n = 0;
   for (int f = 0; f < m.xyz.rows(); ++f) {
     const auto row = m.xyz.row(f);
-    if (std::isfinite(row(0)) && std::isfinite(row(1)) && std::isfinite(row(2))) s += row.transpose(), ++n;
+    if (std::isfinite(row(0)) && std::isfinite(row(1)) && std::isfinite(row(2)))
+      s += row.transpose(), ++n;
   }
   ok = n > 0;
   return n ? Eigen::Vector3d(s / static_cast<double>(n)) : s;
@@ -283,11 +293,16 @@ std::string otherSideLabel(const std::string& label) {
   const std::size_t n = label.size();
   auto flip = [](char ch) -> char {
     switch (ch) {
-      case 'R': return 'L';
-      case 'L': return 'R';
-      case 'r': return 'l';
-      case 'l': return 'r';
-      default: return ch;
+      case 'R':
+        return 'L';
+      case 'L':
+        return 'R';
+      case 'r':
+        return 'l';
+      case 'l':
+        return 'r';
+      default:
+        return ch;
     }
   };
   if ((label[1] == '.' || label[1] == '_' || (label[1] >= 'A' && label[1] <= 'Z')) &&
@@ -312,7 +327,8 @@ AxisChange decideAxisChange(const Trial& t) {
   for (int f = 0; f < t.frameCount && !haveFirst; ++f) haveFirst = meanPos(t, use, f, first);
   for (int f = t.frameCount - 1; f >= 0 && !haveLast; --f) haveLast = meanPos(t, use, f, last);
   Eigen::Vector3d heading = Eigen::Vector3d::Zero();
-  if (haveFirst && haveLast && Eigen::Vector2d(last.x() - first.x(), last.z() - first.z()).norm() >= 0.2) {
+  if (haveFirst && haveLast &&
+      Eigen::Vector2d(last.x() - first.x(), last.z() - first.z()).norm() >= 0.2) {
     heading = last - first;
   } else {
     // Static trial: facing direction = mean ASIS − mean PSIS.
@@ -324,8 +340,10 @@ AxisChange decideAxisChange(const Trial& t) {
       bool ok = false;
       const Eigen::Vector3d v = meanOverFrames(m, ok);
       if (!ok) continue;
-      if (isAsis(l)) a += v, ++na;
-      else if (isPsis(l)) p += v, ++np;
+      if (isAsis(l))
+        a += v, ++na;
+      else if (isPsis(l))
+        p += v, ++np;
     }
     if (na && np) heading = a / na - p / np;
   }
@@ -354,8 +372,10 @@ AxisChange decideAxisChange(const Trial& t) {
     const Eigen::Vector3d r = meanOverFrames(t.markers[i], okR), l = meanOverFrames(*left, okL);
     if (!okR || !okL) continue;
     const double dz = (R * (r - l)).z();
-    if (dz < -0.01) ++votesSwap;
-    else if (dz > 0.01) ++votesKeep;
+    if (dz < -0.01)
+      ++votesSwap;
+    else if (dz > 0.01)
+      ++votesKeep;
   }
   c.swapLabels = votesSwap > votesKeep;
   return c;
@@ -377,7 +397,8 @@ void applyAxisChange(Trial& t, const AxisChange& c) {
     const Eigen::Matrix3d R = c.rotation();
     for (Marker& m : t.markers) m.xyz = m.xyz * R.transpose();
     for (ForcePlate& p : t.plates) applyAxisChange(p, c);
-    t.warnings.push_back(std::string(kTurnWarningPrefix) + std::to_string(90 * (c.quarterTurns % 4)) +
+    t.warnings.push_back(std::string(kTurnWarningPrefix) +
+                         std::to_string(90 * (c.quarterTurns % 4)) +
                          " deg about Y so that the subject heads toward +X");
   }
   if (c.swapLabels) {

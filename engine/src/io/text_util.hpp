@@ -20,7 +20,7 @@ std::string readFile(const std::string& path);
 
 /// Iterates the lines of a buffer ("\n", "\r\n" or "\r\n" endings); numbers are 1-based.
 class LineCursor {
-public:
+ public:
   explicit LineCursor(std::string_view buf) : buf_(buf) {}
   /// Next line without its end-of-line characters; false at the end of the buffer.
   bool next(std::string_view& line);
@@ -29,7 +29,7 @@ public:
   /// Skips lines that are empty or only whitespace; false at the end.
   bool nextNonBlank(std::string_view& line);
 
-private:
+ private:
   std::string_view buf_;
   std::size_t pos_ = 0;
   std::int64_t number_ = 0;

@@ -25,22 +25,31 @@ Trial readTrc(const std::string& path) {
   if (!cur.next(line)) fail(path, 3, "DataRate", "truncated header (no value line)");
   io::splitWhitespace(line, g);
   if (g.size() != keys.size())
-    fail(path, 3, g.size() < keys.size() ? keys[g.size()] : "", "header has " +
-             std::to_string(keys.size()) + " keys but " + std::to_string(g.size()) + " values");
+    fail(path, 3, g.size() < keys.size() ? keys[g.size()] : "",
+         "header has " + std::to_string(keys.size()) + " keys but " + std::to_string(g.size()) +
+             " values");
   double rate = 0, numFrames = -1, numMarkers = -1, scale = 0;
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    if (keys[i] == "DataRate") rate = io::requireNumber(g[i], path, 3, keys[i]);
-    else if (keys[i] == "NumFrames") numFrames = io::requireNumber(g[i], path, 3, keys[i]);
-    else if (keys[i] == "NumMarkers") numMarkers = io::requireNumber(g[i], path, 3, keys[i]);
+    if (keys[i] == "DataRate")
+      rate = io::requireNumber(g[i], path, 3, keys[i]);
+    else if (keys[i] == "NumFrames")
+      numFrames = io::requireNumber(g[i], path, 3, keys[i]);
+    else if (keys[i] == "NumMarkers")
+      numMarkers = io::requireNumber(g[i], path, 3, keys[i]);
     else if (keys[i] == "Units") {
       const std::string u = io::lower(g[i]);
-      if (u == "mm") scale = 1e-3;
-      else if (u == "cm") scale = 1e-2;
-      else if (u == "m") scale = 1.0;
-      else fail(path, 3, "Units", "unknown unit \"" + std::string(g[i]) + "\" (mm, cm or m)");
+      if (u == "mm")
+        scale = 1e-3;
+      else if (u == "cm")
+        scale = 1e-2;
+      else if (u == "m")
+        scale = 1.0;
+      else
+        fail(path, 3, "Units", "unknown unit \"" + std::string(g[i]) + "\" (mm, cm or m)");
     }
   }
-  if (!(rate > 0 && rate <= 100000)) fail(path, 3, "DataRate", "absurd or missing rate " + std::to_string(rate));
+  if (!(rate > 0 && rate <= 100000))
+    fail(path, 3, "DataRate", "absurd or missing rate " + std::to_string(rate));
   if (numFrames < 1 || numFrames > 1e7 || numFrames != std::floor(numFrames))
     fail(path, 3, "NumFrames", "absurd or missing frame count");
   if (numMarkers < 0 || numMarkers > 10000 || numMarkers != std::floor(numMarkers))
@@ -56,8 +65,8 @@ Trial readTrc(const std::string& path) {
   for (std::size_t i = 2; i < f.size(); ++i) {
     if (f[i].empty()) continue;
     if ((i - 2) % 3 != 0)
-      fail(path, labelLine, std::string(f[i]), "marker label not at a column of X (column " +
-                                                    std::to_string(i + 1) + ")");
+      fail(path, labelLine, std::string(f[i]),
+           "marker label not at a column of X (column " + std::to_string(i + 1) + ")");
     labels.emplace_back(f[i]);
   }
   if (labels.empty()) fail(path, labelLine, "Frame#", "no marker labels after Frame# and Time");
@@ -67,7 +76,8 @@ Trial readTrc(const std::string& path) {
   t.name = io::stem(path);
   t.files.push_back(path);
   if (static_cast<double>(labels.size()) != numMarkers)
-    t.warnings.push_back(path + ": header NumMarkers=" + std::to_string(static_cast<long>(numMarkers)) +
+    t.warnings.push_back(path +
+                         ": header NumMarkers=" + std::to_string(static_cast<long>(numMarkers)) +
                          " but the label line names " + std::to_string(labels.size()) +
                          " markers; all labelled columns were read");
   const std::size_t nm = labels.size();
@@ -88,12 +98,14 @@ Trial readTrc(const std::string& path) {
     while (f.size() > nc && f.back().empty()) f.pop_back();
     if (f.size() != nc)
       fail(path, cur.number(), fieldName(std::min(f.size(), nc)),
-           "ragged row: " + std::to_string(f.size()) + " fields, the labels need " + std::to_string(nc));
+           "ragged row: " + std::to_string(f.size()) + " fields, the labels need " +
+               std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
       double v = 0;
       const io::Cell k = io::parseCell(f[c], v);
       if (k == io::Cell::Bad) fail(path, cur.number(), fieldName(c), io::notANumber(f[c]));
-      if (k == io::Cell::Missing && c < 2) fail(path, cur.number(), fieldName(c), "missing frame number or time");
+      if (k == io::Cell::Missing && c < 2)
+        fail(path, cur.number(), fieldName(c), "missing frame number or time");
       if (k == io::Cell::Number && c >= 2 && std::abs(v * scale) > 100.0)
         fail(path, cur.number(), fieldName(c), "absurd coordinate " + std::to_string(v));
       cells.push_back(v);
@@ -104,18 +116,21 @@ Trial readTrc(const std::string& path) {
   if (n == 0) fail(path, cur.number() + 1, "", "no data rows");
   if (n != static_cast<int>(numFrames))
     fail(path, lineOf.back(), "NumFrames",
-         "the header announces " + std::to_string(static_cast<long>(numFrames)) + " frames but the file has " +
-             std::to_string(n) + (n < numFrames ? " (truncated file?)" : ""));
+         "the header announces " + std::to_string(static_cast<long>(numFrames)) +
+             " frames but the file has " + std::to_string(n) +
+             (n < numFrames ? " (truncated file?)" : ""));
   for (int r = 1; r < n; ++r) {
     if (!(cells[r * nc + 1] > cells[(r - 1) * nc + 1]))
       fail(path, lineOf[r], "Time", "time does not increase");
-    if (!(cells[r * nc] > cells[(r - 1) * nc])) fail(path, lineOf[r], "Frame#", "frame number does not increase");
+    if (!(cells[r * nc] > cells[(r - 1) * nc]))
+      fail(path, lineOf[r], "Frame#", "frame number does not increase");
   }
   if (n > 1) {
     const double est = (n - 1) / (cells[(n - 1) * nc + 1] - cells[1]);
     if (std::abs(est - rate) > 0.02 * rate)
-      fail(path, 3, "DataRate", "header rate " + std::to_string(rate) + " Hz but the Time column steps at " +
-                                    std::to_string(est) + " Hz");
+      fail(path, 3, "DataRate",
+           "header rate " + std::to_string(rate) + " Hz but the Time column steps at " +
+               std::to_string(est) + " Hz");
   }
   t.markerRate = rate;
   t.startTime = cells[1];
@@ -141,7 +156,8 @@ Trial readTrc(const std::string& path) {
       int k = 2;
       while (t.marker(orig + "_" + std::to_string(k))) ++k;
       mk.label = orig + "_" + std::to_string(k);
-      t.warnings.push_back(path + ": marker label " + orig + " appears twice; the second is " + mk.label);
+      t.warnings.push_back(path + ": marker label " + orig + " appears twice; the second is " +
+                           mk.label);
     }
     t.markers.push_back(std::move(mk));
   }

@@ -44,7 +44,8 @@ void readTable(const std::string& path, const std::string& buf, std::vector<std:
   if (header.size() < 2) fail(path, headerLine, "", "header has fewer than 2 columns");
   double dummy;
   if (io::parseCell(header[0], dummy) == io::Cell::Number)
-    fail(path, headerLine, "column 1", "header line expected, found a number (\"" + header[0] + "\")");
+    fail(path, headerLine, "column 1",
+         "header line expected, found a number (\"" + header[0] + "\")");
   const std::size_t nc = header.size();
   cells.clear();
   lineOf.clear();
@@ -54,7 +55,8 @@ void readTable(const std::string& path, const std::string& buf, std::vector<std:
     io::splitDelim(line, '\t', f);
     if (f.size() == nc + 1 && f.back().empty()) f.pop_back();
     if (f.size() != nc)
-      fail(path, cur.number(), f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
+      fail(path, cur.number(),
+           f.size() < nc ? header[f.size()] : "column " + std::to_string(nc + 1),
            "ragged row: " + std::to_string(f.size()) + " fields, the header has " +
                std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
@@ -144,7 +146,8 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     const double t0 = cells[0], t1 = cells[(n - 1) * nc];
     const double rate = io::snapRate((n - 1) / (t1 - t0));
     if (!(rate >= 1.0 && rate <= 100000.0))
-      fail(mkrPath, lineOf[n - 1], header[0], "absurd marker rate " + std::to_string(rate) + " Hz from the Time column");
+      fail(mkrPath, lineOf[n - 1], header[0],
+           "absurd marker rate " + std::to_string(rate) + " Hz from the Time column");
     const double dt = 1.0 / rate;
     for (int r = 1; r < n; ++r) {
       const double step = cells[r * nc] - cells[(r - 1) * nc];
@@ -159,8 +162,10 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     t.markers.resize(mc.labels.size());
     for (std::size_t m = 0; m < mc.labels.size(); ++m) {
       bool any = false;
-      for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + 1 + 3 * m]);
-      if (!any) fail(mkrPath, lineOf[0], header[1 + 3 * m], "the marker has no sample (NaN column)");
+      for (int r = 0; r < n && !any; ++r)
+        any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + 1 + 3 * m]);
+      if (!any)
+        fail(mkrPath, lineOf[0], header[1 + 3 * m], "the marker has no sample (NaN column)");
     }
     for (std::size_t m = 0; m < mc.labels.size(); ++m) {
       Marker& mk = t.markers[m];
@@ -226,7 +231,8 @@ Trial readWbdsTrial(const std::string& mkrPath, const std::string& grfPath) {
     } else {
       // Same duration as the markers.
       rate = io::snapRate(n / (t.frameCount / t.markerRate));
-      t.warnings.push_back(grfPath + ": " + std::to_string(n) + " plate rows are not a whole multiple of " +
+      t.warnings.push_back(grfPath + ": " + std::to_string(n) +
+                           " plate rows are not a whole multiple of " +
                            std::to_string(t.frameCount) + " marker rows; plate rate " +
                            std::to_string(rate) + " Hz from equal durations");
     }
@@ -304,7 +310,8 @@ CurveTable readWbdsCurves(const std::string& path) {
          "abscissa outside 0..100 % of the stride");
   for (std::size_t c = 1; c < nc; ++c) {
     bool any = false;
-    for (int r = 0; r < n && !any; ++r) any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + c]);
+    for (int r = 0; r < n && !any; ++r)
+      any = !std::isnan(cells[static_cast<std::size_t>(r) * nc + c]);
     if (!any) fail(path, lineOf[0], header[c], "the column has no value (NaN column)");
   }
   CurveTable ct;
@@ -315,10 +322,12 @@ CurveTable readWbdsCurves(const std::string& path) {
   ct.values.resize(n, static_cast<Eigen::Index>(nc - 1));
   for (int r = 0; r < n; ++r) {
     ct.abscissa(r) = cells[r * nc];
-    for (std::size_t c = 1; c < nc; ++c) ct.values(r, static_cast<Eigen::Index>(c - 1)) = cells[r * nc + c];
+    for (std::size_t c = 1; c < nc; ++c)
+      ct.values(r, static_cast<Eigen::Index>(c - 1)) = cells[r * nc + c];
   }
-  ct.inDegrees = std::any_of(ct.columns.begin(), ct.columns.end(),
-                             [](const std::string& s) { return s.find("Angle") != std::string::npos; });
+  ct.inDegrees = std::any_of(ct.columns.begin(), ct.columns.end(), [](const std::string& s) {
+    return s.find("Angle") != std::string::npos;
+  });
   return ct;
 }
 

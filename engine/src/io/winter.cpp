@@ -56,7 +56,8 @@ Trial readWinterTable(const std::string& path) {
     io::splitWhitespace(line, f);
     if (f.size() != nc)
       fail(path, cur.number(), fieldName(std::min(f.size(), nc)),
-           "ragged row: " + std::to_string(f.size()) + " fields, the header needs " + std::to_string(nc));
+           "ragged row: " + std::to_string(f.size()) + " fields, the header needs " +
+               std::to_string(nc));
     for (std::size_t c = 0; c < nc; ++c) {
       const double v = io::requireNumber(f[c], path, cur.number(), fieldName(c));
       if (c >= 2 && std::abs(v) > 1e4) fail(path, cur.number(), fieldName(c), "absurd coordinate");
@@ -67,8 +68,10 @@ Trial readWinterTable(const std::string& path) {
   const int n = static_cast<int>(lineOf.size());
   if (n < 2) fail(path, unitLine + 1, "TIME", "fewer than 2 rows: no rate");
   for (int r = 1; r < n; ++r) {
-    if (cells[r * nc] != cells[(r - 1) * nc] + 1) fail(path, lineOf[r], "FRAME", "frame numbers are not consecutive");
-    if (!(cells[r * nc + 1] > cells[(r - 1) * nc + 1])) fail(path, lineOf[r], "TIME", "time does not increase");
+    if (cells[r * nc] != cells[(r - 1) * nc] + 1)
+      fail(path, lineOf[r], "FRAME", "frame numbers are not consecutive");
+    if (!(cells[r * nc + 1] > cells[(r - 1) * nc + 1]))
+      fail(path, lineOf[r], "TIME", "time does not increase");
   }
   Trial t;
   t.format = "WINTER-2D";
