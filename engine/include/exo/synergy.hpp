@@ -24,6 +24,7 @@
 /// analyzer per thread. Results are plain values, read-only once returned.
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -152,6 +153,52 @@ private:
 
 /// Convenience: a fresh analysis.
 SynergyResult analyzeSynergies(const SynergyInput& input, const SynergyOptions& options);
+
+// ---- Building the input from the other stages ------------------------------------------
+
+struct Kinematics;
+struct CableResult;
+struct CablePopulation;
+
+/// One subject's kinematics and the analysed window for angle synergies.
+struct SynergySubjectKinematics {
+  std::string id;
+  double height = 0;                        ///< m (kept for the pulley stage; angles are not
+                                            ///< normalized)
+  const Kinematics* kinematics = nullptr;   ///< not owned; must outlive the call
+  double windowStart = 0;                   ///< s, normally the right initial contact
+  double windowEnd = 0;                     ///< s, the next right initial contact
+};
+
+/// Joint flexion angles (Z of the Z-X-Y Cardan sequence: hip, knee, ankle × right, left) or
+/// segment elevation angles (thigh, shank, foot × right, left), rad, sampled at kCycleSamples
+/// instants of each subject's window (both legs at the same instants, linear interpolation
+/// between frames). Throws InputError naming the subject when the window leaves the trial or a
+/// sampled angle is not finite.
+SynergyInput angleSynergyInput(const std::vector<SynergySubjectKinematics>& subjects,
+                               SynergyVariables which);
+
+/// The six cable extensions Δl/H (hip, knee, ankle × right, left; each referenced to its own
+/// leg's initial contact as the design says) and tensions of a cable result, one block of
+/// kCycleSamples rows per subject. Stride durations come from `population` when given.
+/// Throws InputError naming the missing subsystem when a joint × leg cable is absent/disabled.
+SynergyInput cableSynergyInput(const CableResult& cables, const CablePopulation* population);
+
+struct PopulationResult;
+struct SubjectResult;
+
+/// What the synergy stage takes from a computed population: a cable population (one right
+/// stride per subject — the first that passed the dynamics checks — the left leg on the same
+/// instants, internal flexion moments per frame for the tensions) and the same windows for the
+/// angle synergies. Subjects without a result or a usable right stride are skipped with a note.
+struct SynergyPopulation {
+  std::shared_ptr<const CablePopulation> cables;
+  std::vector<SynergySubjectKinematics> kinematics;
+  std::vector<std::shared_ptr<const SubjectResult>> keep;  ///< owners of the kinematics
+  std::vector<std::string> notes;
+};
+/// Throws InputError when no subject is usable.
+SynergyPopulation synergyPopulation(const PopulationResult& population);
 
 /// Fixed-width text table of cumulative VAF (%) per n*: pooled, then per-subject mean ± SD.
 std::string formatVafTable(const SynergyResult& result);
