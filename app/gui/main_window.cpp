@@ -8,6 +8,7 @@
 #include "exo/widgets/vtk_view.hpp"
 
 #include <QAction>
+#include <vtkRenderer.h>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -173,6 +174,13 @@ void MainWindow::buildMenus() {
   follow->setShortcut(QKeySequence(tr("F")));
   connect(follow, &QAction::toggled, this, [this](bool on) {
     scene_->setFollow(on);
+    view_->requestRender();
+  });
+  QAction* fxaa = viewMenu->addAction(tr("Smooth &Edges (FXAA)"));
+  fxaa->setCheckable(true);
+  fxaa->setChecked(false);
+  connect(fxaa, &QAction::toggled, this, [this](bool on) {
+    view_->renderer()->SetUseFXAA(on);
     view_->requestRender();
   });
   viewMenu->addSeparator();

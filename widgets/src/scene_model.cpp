@@ -226,7 +226,7 @@ SceneModel::SceneModel(vtkRenderer* renderer) : d_(std::make_unique<Impl>()) {
   ren->SetBackground(0.93, 0.94, 0.96);
   ren->SetBackground2(0.78, 0.81, 0.86);
   ren->GradientBackgroundOn();
-  ren->SetUseFXAA(true);
+  ren->SetUseFXAA(false);  // FXAA costs a full-screen pass on llvmpipe; View menu enables it
   ren->AutomaticLightCreationOff();
   ren->RemoveAllLights();
   {
