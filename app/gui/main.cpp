@@ -13,8 +13,16 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstring>
 
 int main(int argc, char** argv) {
+  // --version needs no display: answer it before a QApplication connects to one.
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--version") == 0) {
+      std::printf("exosuit-workbench %s\n", exo::app::versionString().toLocal8Bit().constData());
+      return 0;
+    }
+  }
   QSurfaceFormat::setDefaultFormat(exo::widgets::VtkView::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("ExosuitWorkbench");
