@@ -15,12 +15,18 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Mat3 = Eigen::Matrix3d;
 
-std::string trialFile(const Trial& t) { return t.files.empty() ? t.name : t.files.front(); }
+std::string trialFile(const Trial& t) {
+  return t.files.empty() ? t.name : t.files.front();
+}
 
-Vec3 row(const Track& t, int f) { return t.row(f).transpose(); }
+Vec3 row(const Track& t, int f) {
+  return t.row(f).transpose();
+}
 
 // Unit vector of v orthogonal to unit u.
-Vec3 orthoUnit(const Vec3& v, const Vec3& u) { return (v - v.dot(u) * u).normalized(); }
+Vec3 orthoUnit(const Vec3& v, const Vec3& u) {
+  return (v - v.dot(u) * u).normalized();
+}
 
 // Frame from origin o and points: e1 = unit(p1 − o), e3 = unit(e1 × (p2 − o)), e2 = e3 × e1.
 Mat3 technicalFrame(const Vec3& o, const Vec3& p1, const Vec3& p2) {
@@ -47,9 +53,12 @@ struct Landmarks {
     const Track* knm = nullptr;
     const Track* shankRef = nullptr;  // TT (anterior) or HF / TIB (lateral)
     std::string shankRefName;
-    bool shankRefAnterior = false;
+    bool thighRefIsGtr = false;
     const Track* ank = nullptr;
     const Track* med = nullptr;
+    // Two shank markers besides ANK (TT and HF, or TIB): the shank can be tracked rigidly.
+    const Track* cluster1 = nullptr;
+    const Track* cluster2 = nullptr;
     const Track* hee = nullptr;
     const Track* mt1 = nullptr;
     const Track* mt5 = nullptr;
@@ -71,8 +80,8 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
     std::string labels;
     for (const auto& name : {"RASI", "RKNE", "RANK"}) {
       const auto it = set.landmarks.find(name);
-      if (it != set.landmarks.end()) labels += std::string(labels.empty() ? "" : ", ") + name +
-                                               "=" + it->second.front();
+      if (it != set.landmarks.end())
+        labels += std::string(labels.empty() ? "" : ", ") + name + "=" + it->second.front();
     }
     throw InputError({trialFile(trial), -1, -1, -1, "markers"},
                      "trial lacks landmarks " + list + " of marker set '" + set.name + "' (" +
@@ -96,13 +105,22 @@ Landmarks resolveLandmarks(const Trial& trial, const MarkerSet& set, bool needMe
       if (!g.thighRef && get(p + n)) {
         g.thighRef = get(p + n);
         g.thighRefName = p + n;
+        g.thighRefIsGtr = std::string(n) == "GTR";
       }
     for (const char* n : {"TT", "HF", "TIB"})
       if (!g.shankRef && get(p + n)) {
         g.shankRef = get(p + n);
         g.shankRefName = p + n;
-        g.shankRefAnterior = std::string(n) == "TT";
       }
+    {
+      std::vector<const Track*> c;
+      for (const char* n : {"TT", "HF", "TIB"})
+        if (get(p + n)) c.push_back(get(p + n));
+      if (c.size() >= 2) {
+        g.cluster1 = c[0];
+        g.cluster2 = c[1];
+      }
+    }
     g.kne = get(p + "KNE");
     g.knm = get(p + "KNM");
     g.ank = get(p + "ANK");
@@ -142,7 +160,9 @@ Vec3 toeOf(const Landmarks::Leg& g, int f) {
   return g.mt1 ? Vec3(0.5 * (row(*g.mt1, f) + row(*g.mt5, f))) : row(*g.toe, f);
 }
 
-Vec3 footToe(const Landmarks::Leg& g, int f) { return toeOf(g, f); }
+Vec3 footToe(const Landmarks::Leg& g, int f) {
+  return toeOf(g, f);
+}
 
 // Mean pelvis width / depth over the finite frames.
 std::pair<double, double> pelvisSize(const Landmarks& L, int frames) {
@@ -159,16 +179,32 @@ std::pair<double, double> pelvisSize(const Landmarks& L, int frames) {
   return {w / n, d / n};
 }
 
-// Lateral (right leg: +Z-ish, left leg: −Z-ish) direction at the knee, orthogonal to u.
-Vec3 kneeLateral(const Vec3& hjc, const Vec3& ref, const Vec3& u) { return orthoUnit(ref - hjc, u); }
+double sideSign(Side side) {
+  return side == Side::Right ? 1.0 : -1.0;
+}
 
-Vec3 ankleLateral(const Landmarks::Leg& g, int f, const Vec3& kjc, const Vec3& u, Side side) {
+// Lateral direction at the knee, orthogonal to the thigh axis u: away from the greater
+// trochanter (a lateral landmark) when there is one; otherwise the pelvis's medio-lateral axis
+// (a THI wand / cluster marker may sit anywhere on the thigh; this ignores hip rotation).
+Vec3 kneeLateral(const Landmarks::Leg& g, const Vec3& hjc, const Vec3& ref, const Vec3& u,
+                 const Mat3& Rpelvis, Side side) {
+  if (g.thighRefIsGtr) return orthoUnit(ref - hjc, u);
+  return orthoUnit(sideSign(side) * Rpelvis.col(2), u);
+}
+
+// Lateral direction at the ankle, orthogonal to the shank axis u: from the tibial tuberosity
+// (anterior: lateral = anterior × up on the right), else away from the fibular head (lateral),
+// else the thigh's medio-lateral axis (a TIB marker's placement is unknown; ignores knee
+// rotation).
+Vec3 ankleLateral(const Landmarks::Leg& g, int f, const Vec3& kjc, const Vec3& u, Side side,
+                  const Mat3& Rthigh) {
   const Vec3 ref = row(*g.shankRef, f);
-  if (g.shankRefAnterior) {
+  if (g.shankRefName.ends_with("TT")) {
     const Vec3 a = orthoUnit(ref - kjc, u);
     return side == Side::Right ? Vec3(a.cross(u)) : Vec3(u.cross(a));
   }
-  return orthoUnit(ref - kjc, u);
+  if (g.shankRefName.ends_with("HF")) return orthoUnit(ref - kjc, u);
+  return orthoUnit(sideSign(side) * Rthigh.col(2), u);
 }
 
 // Lateral-offset joint centre: c = lateral − (w/2) n̂ with n̂ the lateral direction orthogonal to
@@ -186,8 +222,7 @@ Vec3 offsetCentre(const Vec3& proximal, const Vec3& lateral, double width, LatFn
   return c;
 }
 
-Mat3 segmentFrame(const Vec3& proximal, const Vec3& distal, const Vec3& lateralMarker,
-                  Side side) {
+Mat3 segmentFrame(const Vec3& proximal, const Vec3& distal, const Vec3& lateralMarker, Side side) {
   const Vec3 y = (proximal - distal).normalized();
   Vec3 z = orthoUnit(lateralMarker - distal, y);
   if (side == Side::Left) z = -z;
@@ -228,7 +263,8 @@ void finishAngles(Kinematics& k) {
   const int n = k.frameCount;
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);
-    const SegmentId th = legSegment(side, LegSegment::Thigh), sh = legSegment(side, LegSegment::Shank),
+    const SegmentId th = legSegment(side, LegSegment::Thigh),
+                    sh = legSegment(side, LegSegment::Shank),
                     ft = legSegment(side, LegSegment::Foot);
     const std::array<std::pair<SegmentId, SegmentId>, 3> pairs = {
         std::pair{SegmentId::Pelvis, th}, std::pair{th, sh}, std::pair{sh, ft}};
@@ -379,10 +415,14 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
       if (defK || defA) requireHeight(subject, "default joint widths");
       kw[s] = defK ? kKneeWidthPerHeight * subject.height : opt.kneeWidth[s];
       aw[s] = defA ? kAnkleWidthPerHeight * subject.height : opt.ankleWidth[s];
-      os << "lateral markers offset medially by half the joint width: knee width "
-         << kw[s] * 1000 << " mm" << (defK ? " (default 0.078 H)" : "") << ", ankle width "
-         << aw[s] * 1000 << " mm" << (defA ? " (default 0.053 H)" : "")
-         << "; medial direction from " << g.thighRefName << " (knee) and " << g.shankRefName
+      os << "lateral markers offset medially by half the joint width: knee width " << kw[s] * 1000
+         << " mm" << (defK ? " (default 0.078 H)" : "") << ", ankle width " << aw[s] * 1000 << " mm"
+         << (defA ? " (default 0.053 H)" : "") << "; medial direction "
+         << (g.thighRefIsGtr ? "away from " + g.thighRefName : std::string("along the pelvis axis"))
+         << " (knee) and "
+         << (g.shankRefName.ends_with("TT")   ? "from " + g.shankRefName + " (anterior)"
+             : g.shankRefName.ends_with("HF") ? "away from " + g.shankRefName
+                                              : std::string("along the thigh axis"))
          << " (ankle)";
     }
     k.notes.push_back(os.str());
@@ -430,9 +470,10 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
         }
         case Method::Offset: {
           kjc = offsetCentre(hjc, kne, kw[s],
-                             [&](const Vec3& u) { return kneeLateral(hjc, tref, u); });
+                             [&](const Vec3& u) { return kneeLateral(g, hjc, tref, u, Rp, side); });
+          const Mat3 Rt = segmentFrame(hjc, kjc, kne, side);
           ajc = offsetCentre(kjc, ank, aw[s],
-                             [&](const Vec3& u) { return ankleLateral(g, f, kjc, u, side); });
+                             [&](const Vec3& u) { return ankleLateral(g, f, kjc, u, side, Rt); });
           break;
         }
       }
@@ -461,6 +502,52 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
     k.notes.push_back("frames " + frameRanges(bad) +
                       ": a needed marker is missing; outputs there are NaN");
 
+  // Rigid shank tracking (CAST, Cappozzo et al. 1995): when the shank carries two markers
+  // besides ANK (WBDS: TT and HF), the knee centre the shank uses is its mean position in the
+  // technical frame {ANK, TT, HF}, so skin motion of the lateral knee marker over the femoral
+  // condyle does not tilt the shank. The thigh keeps the thigh-tracked centre (legs[].knee).
+  for (int s = 0; s < 2; ++s) {
+    const Side side = static_cast<Side>(s);
+    const auto& g = L.legs[s];
+    if (!g.cluster1) continue;
+    auto& leg = k.legs[s];
+    Vec3 mean = Vec3::Zero();
+    int cnt = 0;
+    for (int f = 0; f < n; ++f) {
+      const Vec3 kjc = row(leg.knee, f), ank = row(*g.ank, f), c1 = row(*g.cluster1, f),
+                 c2 = row(*g.cluster2, f);
+      if (!(kjc.allFinite() && ank.allFinite() && c1.allFinite() && c2.allFinite())) continue;
+      mean += technicalFrame(ank, c1, c2).transpose() * (kjc - ank);
+      ++cnt;
+    }
+    if (cnt == 0) continue;
+    mean /= cnt;
+    auto& S = k.segments[static_cast<int>(legSegment(side, LegSegment::Shank))];
+    auto& F = k.segments[static_cast<int>(legSegment(side, LegSegment::Foot))];
+    for (int f = 0; f < n; ++f) {
+      const Vec3 ank = row(*g.ank, f), c1 = row(*g.cluster1, f), c2 = row(*g.cluster2, f);
+      if (!(row(leg.knee, f).allFinite() && ank.allFinite() && c1.allFinite() && c2.allFinite()))
+        continue;
+      const Vec3 kjcS = ank + technicalFrame(ank, c1, c2) * mean;
+      Vec3 ajc = row(leg.ankle, f);
+      if (method[s] == Method::Offset)
+        ajc = offsetCentre(kjcS, ank, aw[s], [&](const Vec3& u) {
+          return ankleLateral(
+              g, f, kjcS, u, side,
+              k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].R[f]);
+        });
+      leg.ankle.row(f) = ajc.transpose();
+      S.R[f] = segmentFrame(kjcS, ajc, ank, side);
+      S.origin.row(f) = kjcS.transpose();
+      F.R[f] = footFrame(row(leg.heel, f), row(leg.toe, f), ajc);
+      F.origin.row(f) = ajc.transpose();
+    }
+    std::ostringstream os;
+    os << sideName(side) << " shank tracked rigidly by ANK and two shank markers (knee centre "
+       << "at its trial-mean position in that frame)";
+    k.notes.push_back(os.str());
+  }
+
   k.segments[0].length = pw;
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);
@@ -468,7 +555,7 @@ Kinematics computeKinematics(const Trial& trial, const MarkerSet& set, const Sub
     k.segments[static_cast<int>(legSegment(side, LegSegment::Thigh))].length =
         meanDistance(leg.hip, leg.knee);
     k.segments[static_cast<int>(legSegment(side, LegSegment::Shank))].length =
-        meanDistance(leg.knee, leg.ankle);
+        meanDistance(k.segment(legSegment(side, LegSegment::Shank)).origin, leg.ankle);
     k.segments[static_cast<int>(legSegment(side, LegSegment::Foot))].length =
         meanDistance(leg.heel, leg.toe);
   }
@@ -492,18 +579,19 @@ Kinematics poseFromAngles(const AngleSeries& a, const SegmentLengths& L, const P
   for (int s = 0; s < 2; ++s)
     for (int j = 0; j < kJointCount; ++j)
       if (a.joints[s][j].rows() != n)
-        throw InputError({who, -1, -1, -1,
-                          std::string(sideName(static_cast<Side>(s))) + " " +
-                              jointName(static_cast<Joint>(j))},
-                         "has " + std::to_string(a.joints[s][j].rows()) + " frames, pelvis has " +
-                             std::to_string(n));
+        throw InputError(
+            {who, -1, -1, -1,
+             std::string(sideName(static_cast<Side>(s))) + " " + jointName(static_cast<Joint>(j))},
+            "has " + std::to_string(a.joints[s][j].rows()) + " frames, pelvis has " +
+                std::to_string(n));
   const double pw = opt.pelvisWidth > 0 ? opt.pelvisWidth : L.pelvisWidth;
   const double pd = opt.pelvisDepth > 0 ? opt.pelvisDepth : L.pelvisDepth;
   if (!(pw > 0) || !(pd > 0))
     throw InputError({who, -1, -1, -1, "pelvis width"}, "pelvis width/depth must be positive");
   for (int s = 0; s < 2; ++s)
     if (!(L.thigh[s] > 0) || !(L.shank[s] > 0))
-      throw InputError({who, -1, -1, -1, "segment lengths"}, "thigh/shank lengths must be positive");
+      throw InputError({who, -1, -1, -1, "segment lengths"},
+                       "thigh/shank lengths must be positive");
 
   Kinematics k;
   k.source = KinematicSource::AngleDriven;
@@ -515,10 +603,10 @@ Kinematics poseFromAngles(const AngleSeries& a, const SegmentLengths& L, const P
   k.pelvisDepth = pd;
   {
     std::ostringstream os;
-    os << "angle-driven skeleton: segment lengths from " << L.source << "; pelvis PW "
-       << pw * 1000 << " mm, PD " << pd * 1000
-       << " mm; hip centres by Harrington 2007; pelvis moves forward at a constant "
-       << opt.speed << " m/s"
+    os << "angle-driven skeleton: segment lengths from " << L.source << "; pelvis PW " << pw * 1000
+       << " mm, PD " << pd * 1000
+       << " mm; hip centres by Harrington 2007; pelvis moves forward at a constant " << opt.speed
+       << " m/s"
        << (opt.footOnFloor ? ", height set so the lowest heel/toe touches the floor (Y = 0)"
                            : ", at constant height");
     k.notes.push_back(os.str());
