@@ -110,6 +110,23 @@ struct CablePopulation {
   std::vector<CableSubject> subjects;
 };
 
+struct SubjectResult;  // exo/pipeline.hpp
+/// A cable subject from the pipeline's marker-driven result. Window: the first right stride with
+/// its stance on a plate, else the first right stride. Moments per leg, first available of: the
+/// window's own per-frame inverse dynamics (right stance on a plate); the leg's own plate stride
+/// shifted onto the window by the contralateral phase; the angle-driven result (dataset mean
+/// curves) shifted likewise; per-frame dynamics with a warning note. The choice is in notes.
+/// Throws InputError without a right stride.
+CableSubject cableSubjectFromResult(const SubjectResult& r, double smoothingCutoff = 10,
+                                    const SubjectResult* angleDriven = nullptr);
+/// Loads a WBDS-layout population folder (subjects.csv + WBDS<id>walkO01C{mkr,grf}.txt) through
+/// the marker-driven pipeline. `ids` selects subjects (empty = all rows of subjects.csv).
+std::shared_ptr<const CablePopulation> loadCablePopulation(const std::string& dir,
+                                                           const std::vector<std::string>& ids = {},
+                                                           double smoothingCutoff = 10);
+/// False when this build has no pipeline to load subjects with.
+bool cablePopulationAvailable();
+
 /// Body stiffness inverse: x_b(T) = (−b + √(b² + 4aT)) / (2a) (m), the compression of the body
 /// law F(x) = a x² + b x under tension T ≥ 0 (N); x_b = T / b when a = 0.
 double bodyCompression(const BodyStiffness& law, double tension);
