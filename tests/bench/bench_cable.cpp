@@ -14,7 +14,17 @@ using namespace exo;
 namespace {
 
 std::shared_ptr<const CablePopulation> population() {
-  static std::shared_ptr<const CablePopulation> pop = [] {
+  static std::shared_ptr<const CablePopulation> pop = []() -> std::shared_ptr<const CablePopulation> {
+    if (cablePopulationAvailable()) {
+      try {
+        auto real = loadCablePopulation(std::string(EXO_SHARED_DATA) + "/wbds");
+        std::fprintf(stderr, "population: WBDS thesis population, %zu subjects\n",
+                     real->subjects.size());
+        return real;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "WBDS population not loaded (%s): synthetic population\n", e.what());
+      }
+    }
     auto p = std::make_shared<CablePopulation>();
     for (int k = 0; k < 10; ++k) {
       const double scale = 0.9 + 0.03 * k;
