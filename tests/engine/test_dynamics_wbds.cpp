@@ -138,9 +138,9 @@ TEST(WbdsValidation, MarkerDriven) {
   EXPECT_LT(Summary::mean(sum.subjectRms[kHip][2]), 0.11);
   EXPECT_GT(Summary::mean(sum.subjectR[kKnee][2]), 0.82);
   EXPECT_LT(Summary::mean(sum.subjectRms[kKnee][2]), 0.13);
-  // ankle: measured 0.980 / 0.113 — level with the independent implementation, not better
-  EXPECT_GT(Summary::mean(sum.subjectR[kAnkle][2]), 0.975);
-  EXPECT_LT(Summary::mean(sum.subjectRms[kAnkle][2]), 0.12);
+  // measured: hip 0.974 / 0.093, knee 0.863 / 0.106, ankle 0.981 / 0.104 (ankle r margin thin)
+  EXPECT_GT(Summary::mean(sum.subjectR[kAnkle][2]), 0.978);
+  EXPECT_LT(Summary::mean(sum.subjectRms[kAnkle][2]), 0.11);
 }
 
 TEST(WbdsValidation, AngleDriven) {
