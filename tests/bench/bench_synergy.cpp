@@ -1,6 +1,9 @@
 // Timing of the synergy stage as it re-runs on every drag of a cable point: pooled PCA, the
 // per-subject PCAs, the reconstruction and the pulley design for a population of
 // 10 subjects × 101 samples × 6 DOFs. Prints figures; asserts nothing.
+#include "exo/cable.hpp"
+#include "exo/design.hpp"
+#include "exo/population.hpp"
 #include "exo/pulley.hpp"
 #include "exo/synergy.hpp"
 
@@ -70,6 +73,31 @@ void BM_SynergyAndPulleys(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SynergyAndPulleys)->Arg(1)->Arg(3)->Unit(benchmark::kMicrosecond);
+
+/// The ten WBDS older adults with the default design (kinematics and dynamics computed once).
+const exo::SynergyInput& wbdsCables() {
+  static const exo::SynergyInput in = [] {
+    const auto folder = exo::loadPopulation(std::string(EXO_SHARED_DATA) + "/wbds");
+    static const exo::SynergyPopulation pop =
+        exo::synergyPopulation(exo::computePopulation(folder, {}));
+    exo::CableEvaluator ev(pop.cables);
+    return exo::cableSynergyInput(*ev.evaluate(exo::defaultDesign()), pop.cables.get());
+  }();
+  return in;
+}
+
+void BM_WbdsPcaAndRadii(benchmark::State& state) {
+  const auto& in = wbdsCables();
+  exo::SynergyAnalyzer an;
+  exo::PulleyOptions po;
+  for (auto _ : state) {
+    const auto& r = an.run(in, {.nstar = 1, .perSubject = true});
+    const auto d = exo::designPulleys(in, r, po);
+    benchmark::DoNotOptimize(d.radius.data());
+  }
+  state.counters["subjects"] = in.subjectCount();
+}
+BENCHMARK(BM_WbdsPcaAndRadii)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
