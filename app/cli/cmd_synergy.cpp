@@ -62,19 +62,21 @@ void printPulleys(const PulleyDesign& d) {
   }
   for (std::size_t k = 0; k < d.swings.size(); ++k)
     std::printf("motor %zu: largest rotation %.1f deg over %.1f %% of the cycle (%d..%d %%)\n",
-                k + 1, d.swings[k].range * 180 / std::numbers::pi,
-                100 * d.swings[k].cycleFraction, d.swings[k].fromSample, d.swings[k].toSample);
+                k + 1, d.swings[k].range * 180 / std::numbers::pi, 100 * d.swings[k].cycleFraction,
+                d.swings[k].fromSample, d.swings[k].toSample);
   if (d.torque) {
     for (Eigen::Index k = 0; k < d.torque->peakMotorTorque.size(); ++k)
-      std::printf("motor %d: peak torque %.1f mN·m at the motor shaft (%.1f without the "
-                  "opposite-winding cancellation), %zu overload interval(s)\n",
-                  static_cast<int>(k + 1), 1000 * d.torque->peakMotorTorque(k),
-                  1000 * d.torque->peakMotorTorqueNoCancel(k), d.torque->overload[k].size());
+      std::printf(
+          "motor %d: peak torque %.1f mN·m at the motor shaft (%.1f without the "
+          "opposite-winding cancellation), %zu overload interval(s)\n",
+          static_cast<int>(k + 1), 1000 * d.torque->peakMotorTorque(k),
+          1000 * d.torque->peakMotorTorqueNoCancel(k), d.torque->overload[k].size());
   }
   for (const auto& f : d.feasibility) {
     std::printf("%-8s lengthening (cable would be pushed) %.0f %% of the cycle:",
                 d.pulleys[f.dof].dofName.c_str(), 100 * f.lengtheningFraction);
-    for (const auto& iv : f.lengthening) std::printf(" [%.0f–%.0f]", iv.startPercent, iv.endPercent);
+    for (const auto& iv : f.lengthening)
+      std::printf(" [%.0f–%.0f]", iv.startPercent, iv.endPercent);
     std::printf("\n");
   }
   for (const auto& w : d.warnings) std::printf("warning: %s\n", w.c_str());
@@ -170,9 +172,8 @@ int run(const Args& a) {
   return 0;
 }
 
-const bool registered =
-    registerCommand({"synergy", "PCA synergies, VAF table, pulley radii and motor profiles", &run,
-                     60});
+const bool registered = registerCommand(
+    {"synergy", "PCA synergies, VAF table, pulley radii and motor profiles", &run, 60});
 
 }  // namespace
 }  // namespace exo::cli

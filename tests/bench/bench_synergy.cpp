@@ -33,8 +33,8 @@ exo::SynergyInput population(int subjects) {
     for (int i = 0; i < 101; ++i)
       for (int j = 0; j < 6; ++j) {
         const double p = i / 100.0 + (j >= 3 ? 0.5 : 0.0);
-        in.Q(s * 101 + i, j) = 0.05 * std::sin(2 * pi * p + 0.2 * j) +
-                               0.01 * std::sin(4 * pi * p) + gauss(rng);
+        in.Q(s * 101 + i, j) =
+            0.05 * std::sin(2 * pi * p + 0.2 * j) + 0.01 * std::sin(4 * pi * p) + gauss(rng);
         in.tension(s * 101 + i, j) = std::max(0.0, 80 * std::sin(2 * pi * p));
       }
   }

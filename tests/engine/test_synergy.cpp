@@ -4,17 +4,17 @@
 #include "exo/pulley.hpp"
 #include "exo/synergy.hpp"
 
-#include <Eigen/SVD>
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 
@@ -100,8 +100,10 @@ TEST(Pca, VafSumsToOneAndIsDescending) {
 
 TEST(Pca, SignConventionAndOrthonormality) {
   const auto pca = exo::computePca(syntheticInput(3, 5, 0.01).Q);
-  EXPECT_LT((pca.eigenvectors.transpose() * pca.eigenvectors -
-             Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((pca.eigenvectors.transpose() * pca.eigenvectors - Eigen::MatrixXd::Identity(6, 6))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
   for (int k = 0; k < 6; ++k) {
     Eigen::Index j;
     pca.eigenvectors.col(k).cwiseAbs().maxCoeff(&j);
@@ -282,8 +284,8 @@ TEST(Cascade, ReproducesTheReconstructionInMetres) {
   po.nstar = 6;
   po.C = 0.05;
   const auto d = exo::designPulleys(in, syn, po);
-  const Eigen::MatrixXd dl = exo::cascadeDisplacement(exo::motorAngles(syn.pooled, 6, d.C),
-                                                      d.radius, d.angleOffset, d.Ck);
+  const Eigen::MatrixXd dl =
+      exo::cascadeDisplacement(exo::motorAngles(syn.pooled, 6, d.C), d.radius, d.angleOffset, d.Ck);
   EXPECT_LT((dl - in.Q * d.wearerHeight).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_NEAR(d.wearerHeight, (1.55 + 1.60 + 1.65 + 1.70) / 4, 1e-12);
 }
@@ -323,8 +325,8 @@ TEST(Pulleys, SpeedSwingAndFeasibilityOnAnalyticCurves) {
   for (int i = 1; i < 100; ++i) {
     const double t = i / 100.0 * T;
     EXPECT_NEAR(d.motorAngle(i, 0) - d.motorAngle(0, 0), 3.2 * std::sin(2 * kPi * t / T), 1e-12);
-    maxErr = std::max(maxErr, std::abs(d.motorSpeed(i, 0) -
-                                       3.2 * 2 * kPi / T * std::cos(2 * kPi * t / T)));
+    maxErr = std::max(maxErr,
+                      std::abs(d.motorSpeed(i, 0) - 3.2 * 2 * kPi / T * std::cos(2 * kPi * t / T)));
   }
   EXPECT_LT(maxErr, 3.2 * 2 * kPi / T * 0.003);  // O(dt²) central differences
   EXPECT_NEAR(d.swings[0].range, 6.4, 0.01);
@@ -393,7 +395,8 @@ TEST(Export, TablesAndProfileRoundTrip) {
   po.nstar = 2;
   const auto d = exo::designPulleys(in, syn, po);
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("exo_synergy_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("exo_synergy_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   exo::writePulleyTableCsv((dir / "pulleys.csv").string(), d);
   exo::writePulleyTableJson((dir / "pulleys.json").string(), d);
@@ -423,8 +426,9 @@ TEST(Export, TablesAndProfileRoundTrip) {
   EXPECT_EQ(j["transmission"][0]["nodes"].size(), 3u);
   std::ifstream mp(dir / "motor.csv");
   std::getline(mp, line);
-  EXPECT_EQ(line, "time_s,cycle_pct,motor1_angle_rad,motor1_speed_rad_s,motor1_rpm,"
-                  "motor2_angle_rad,motor2_speed_rad_s,motor2_rpm");
+  EXPECT_EQ(line,
+            "time_s,cycle_pct,motor1_angle_rad,motor1_speed_rad_s,motor1_rpm,"
+            "motor2_angle_rad,motor2_speed_rad_s,motor2_rpm");
   rows = 0;
   std::string last;
   while (std::getline(mp, line)) {
@@ -433,8 +437,7 @@ TEST(Export, TablesAndProfileRoundTrip) {
   }
   EXPECT_EQ(rows, 101);
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), d.cycleDuration, 1e-9);
-  EXPECT_THROW(exo::writePulleyTableCsv((dir / "missing" / "x.csv").string(), d),
-               exo::InputError);
+  EXPECT_THROW(exo::writePulleyTableCsv((dir / "missing" / "x.csv").string(), d), exo::InputError);
   fs::remove_all(dir);
 }
 

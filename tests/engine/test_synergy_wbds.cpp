@@ -124,9 +124,10 @@ TEST(SynergyWbds, BackpackDepthAndViaOffsetsMoveTheFirstComponent) {
   auto flat = exo::defaultDesign();
   for (auto& s : flat.subsystems) s.exit.backpackLength = 0.10;
   const double vDeep = firstVaf(deep), vAxis = firstVaf(onAxis), vFlat = firstVaf(flat);
-  std::printf("VAF1: default %.2f %%, backpack 0.45 m %.2f %%, no via/anchor offsets %.2f %%, "
-              "backpack 0.10 m %.2f %%\n",
-              100 * base, 100 * vDeep, 100 * vAxis, 100 * vFlat);
+  std::printf(
+      "VAF1: default %.2f %%, backpack 0.45 m %.2f %%, no via/anchor offsets %.2f %%, "
+      "backpack 0.10 m %.2f %%\n",
+      100 * base, 100 * vDeep, 100 * vAxis, 100 * vFlat);
   EXPECT_GT(vDeep, base + 0.01);
   EXPECT_GT(vAxis, base + 0.02);
   EXPECT_LT(vFlat, base - 0.10);

@@ -45,19 +45,19 @@ std::vector<double> cascadeCoefficients(int nstar);
 
 /// Motor and gearbox against which the demanded torque is checked.
 struct MotorLimits {
-  double gearRatio = 33;            ///< N (Paper III testbench: 33 and 79)
-  double efficiency = 0.9;          ///< η
-  double continuousTorque = 0.0956; ///< N·m at the motor shaft (Paper II)
+  double gearRatio = 33;             ///< N (Paper III testbench: 33 and 79)
+  double efficiency = 0.9;           ///< η
+  double continuousTorque = 0.0956;  ///< N·m at the motor shaft (Paper II)
 };
 
 struct PulleyOptions {
-  int nstar = 1;                    ///< motors (1..n)
-  double wearerHeight = 0;          ///< m; 0 = mean of the input's subject heights
-  std::optional<double> C;          ///< pulley size constant; unset = solve from maxRadius
-  double maxRadius = 0.019;         ///< m, largest |r| when C is solved (Paper II pulley)
-  double minRadius = 0.004;         ///< m, smallest manufacturable |r| (warning below)
-  double cycleDuration = 0;         ///< s; 0 = mean of the input's stride durations
-  double cableDiameter = 0.0015;    ///< m (Paper III testbench steel cable)
+  int nstar = 1;                  ///< motors (1..n)
+  double wearerHeight = 0;        ///< m; 0 = mean of the input's subject heights
+  std::optional<double> C;        ///< pulley size constant; unset = solve from maxRadius
+  double maxRadius = 0.019;       ///< m, largest |r| when C is solved (Paper II pulley)
+  double minRadius = 0.004;       ///< m, smallest manufacturable |r| (warning below)
+  double cycleDuration = 0;       ///< s; 0 = mean of the input's stride durations
+  double cableDiameter = 0.0015;  ///< m (Paper III testbench steel cable)
   MotorLimits motor;
 };
 
@@ -71,17 +71,17 @@ struct CycleInterval {
 
 /// One pulley: joint DOF j on motor k.
 struct Pulley {
-  int dof = 0;                 ///< column of Q
-  int motor = 0;               ///< k, 0-based
+  int dof = 0;    ///< column of Q
+  int motor = 0;  ///< k, 0-based
   std::string dofName;
-  int joint = -1, side = -1;   ///< as in SynergyDof
-  double radius = 0;           ///< r_jk, m, signed
-  int direction = 0;           ///< sign of r_jk (+1 / −1; 0 for a zero radius)
+  int joint = -1, side = -1;      ///< as in SynergyDof
+  double radius = 0;              ///< r_jk, m, signed
+  int direction = 0;              ///< sign of r_jk (+1 / −1; 0 for a zero radius)
   double cascadeCoefficient = 0;  ///< C_k
-  double angleOffset = 0;      ///< θ0_jk, rad
-  double travel = 0;           ///< m, range of the cable moved by this pulley over the cycle
-  double turns = 0;            ///< travel / (2π |r|): cable turns stored on the pulley
-  bool belowMinimum = false;   ///< |r| < minRadius
+  double angleOffset = 0;         ///< θ0_jk, rad
+  double travel = 0;              ///< m, range of the cable moved by this pulley over the cycle
+  double turns = 0;               ///< travel / (2π |r|): cable turns stored on the pulley
+  bool belowMinimum = false;      ///< |r| < minRadius
 };
 
 /// The moving-pulley train of one joint: nodes 0..n*−1 are the motor pulleys of motors 1..n*,
@@ -89,12 +89,12 @@ struct Pulley {
 struct TransmissionNode {
   enum class Kind { MotorPulley, MovingPulley };
   Kind kind = Kind::MotorPulley;
-  int motor = -1;                  ///< MotorPulley: k (0-based)
-  int stage = -1;                  ///< MovingPulley: 1..n*−1
+  int motor = -1;                     ///< MotorPulley: k (0-based)
+  int stage = -1;                     ///< MovingPulley: 1..n*−1
   std::array<int, 2> inputs{-1, -1};  ///< MovingPulley: the two node ids it averages
-  int output = -1;                 ///< node id this node feeds (−1 = the joint cable)
-  double gainToJoint = 1;          ///< displacement of the joint per displacement of this node
-  double radius = 0;               ///< MotorPulley: r_jk (m)
+  int output = -1;                    ///< node id this node feeds (−1 = the joint cable)
+  double gainToJoint = 1;             ///< displacement of the joint per displacement of this node
+  double radius = 0;                  ///< MotorPulley: r_jk (m)
 };
 
 struct JointTransmission {
@@ -107,10 +107,10 @@ struct JointTransmission {
 /// Largest rotation of a motor over the mean cycle: peak-to-peak range and the share of the
 /// cycle between the minimum and the maximum.
 struct RotationSwing {
-  double range = 0;        ///< rad
-  int fromSample = 0;      ///< sample of the first extreme
-  int toSample = 0;        ///< sample of the second extreme
-  double cycleFraction = 0;///< |toSample − fromSample| / (m − 1)
+  double range = 0;          ///< rad
+  int fromSample = 0;        ///< sample of the first extreme
+  int toSample = 0;          ///< sample of the second extreme
+  double cycleFraction = 0;  ///< |toSample − fromSample| / (m − 1)
 };
 
 struct DofFeasibility {
@@ -122,9 +122,9 @@ struct DofFeasibility {
 
 /// Demanded torque on each motor from the cable tensions (needs SynergyInput::tension).
 struct MotorTorqueCheck {
-  Eigen::MatrixXd pulleyTorque;   ///< m × n*, N·m at the pulley shaft, mean over subjects
-  Eigen::MatrixXd motorTorque;    ///< m × n*, N·m at the motor shaft (÷ N η)
-  Eigen::VectorXd peakMotorTorque;///< n*, max |τ| at the motor shaft over subjects and cycle
+  Eigen::MatrixXd pulleyTorque;     ///< m × n*, N·m at the pulley shaft, mean over subjects
+  Eigen::MatrixXd motorTorque;      ///< m × n*, N·m at the motor shaft (÷ N η)
+  Eigen::VectorXd peakMotorTorque;  ///< n*, max |τ| at the motor shaft over subjects and cycle
   std::vector<std::vector<CycleInterval>> overload;  ///< per motor, |mean τ_m| > continuous
   /// Same as peakMotorTorque if every cable had its own motor pulley of the same radius and the
   /// signs did not cancel (Σ |T r|): shows how much the opposite windings help.
@@ -135,22 +135,22 @@ struct MotorTorqueCheck {
 struct PulleyDesign {
   int nstar = 1;
   double C = 0;
-  double wearerHeight = 0;        ///< m
-  double cycleDuration = 0;       ///< s
-  std::vector<double> Ck;         ///< cascade coefficients
-  Eigen::MatrixXd radius;         ///< n × n*, m, signed
-  Eigen::MatrixXd angleOffset;    ///< n × n*, rad
-  std::vector<Pulley> pulleys;    ///< motor-major: motor 1 all DOFs, then motor 2, ...
+  double wearerHeight = 0;      ///< m
+  double cycleDuration = 0;     ///< s
+  std::vector<double> Ck;       ///< cascade coefficients
+  Eigen::MatrixXd radius;       ///< n × n*, m, signed
+  Eigen::MatrixXd angleOffset;  ///< n × n*, rad
+  std::vector<Pulley> pulleys;  ///< motor-major: motor 1 all DOFs, then motor 2, ...
   // Cycle profiles (m samples):
-  Eigen::VectorXd time;           ///< s
-  Eigen::VectorXd cyclePercent;   ///< %
-  Eigen::MatrixXd motorAngle;     ///< m × n*, θ_k, rad, mean over subjects (no offset)
-  Eigen::MatrixXd motorAngleSd;   ///< m × n*, rad
-  Eigen::MatrixXd motorSpeed;     ///< m × n*, rad/s at the pulley shaft
-  Eigen::MatrixXd target;         ///< m × n, wearer's mean Δl_j (m)
-  Eigen::MatrixXd delivered;      ///< m × n, Σ_k C_k (θ_k + θ0_jk) r_jk of the mean profile (m)
-  Eigen::MatrixXd pulleyCable;    ///< m × (n·n*), Δl_jk = (θ_k + θ0_jk) r_jk, column k·n + j
-  std::vector<RotationSwing> swings;         ///< per motor
+  Eigen::VectorXd time;          ///< s
+  Eigen::VectorXd cyclePercent;  ///< %
+  Eigen::MatrixXd motorAngle;    ///< m × n*, θ_k, rad, mean over subjects (no offset)
+  Eigen::MatrixXd motorAngleSd;  ///< m × n*, rad
+  Eigen::MatrixXd motorSpeed;    ///< m × n*, rad/s at the pulley shaft
+  Eigen::MatrixXd target;        ///< m × n, wearer's mean Δl_j (m)
+  Eigen::MatrixXd delivered;     ///< m × n, Σ_k C_k (θ_k + θ0_jk) r_jk of the mean profile (m)
+  Eigen::MatrixXd pulleyCable;   ///< m × (n·n*), Δl_jk = (θ_k + θ0_jk) r_jk, column k·n + j
+  std::vector<RotationSwing> swings;            ///< per motor
   std::vector<JointTransmission> transmission;  ///< per DOF
   std::vector<DofFeasibility> feasibility;      ///< per DOF
   std::optional<MotorTorqueCheck> torque;

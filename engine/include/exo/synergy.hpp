@@ -78,13 +78,13 @@ struct SynergyInput {
 
 /// One PCA (pooled or one subject).
 struct PcaResult {
-  Eigen::VectorXd mean;          ///< μ_j, units of Q
-  Eigen::VectorXd sd;            ///< σ_j (sample SD), units of Q
-  Eigen::VectorXd eigenvalues;   ///< λ_k, descending, Σ = n
-  Eigen::MatrixXd eigenvectors;  ///< E, n × n, column k = eigenvector k (sign convention above)
-  Eigen::MatrixXd scores;        ///< PC = Z E, N × n (dimensionless)
-  Eigen::VectorXd vaf;           ///< λ_k / Σλ
-  Eigen::VectorXd cumulativeVaf; ///< Σ_{i≤k} VAF_i; last entry = 1
+  Eigen::VectorXd mean;           ///< μ_j, units of Q
+  Eigen::VectorXd sd;             ///< σ_j (sample SD), units of Q
+  Eigen::VectorXd eigenvalues;    ///< λ_k, descending, Σ = n
+  Eigen::MatrixXd eigenvectors;   ///< E, n × n, column k = eigenvector k (sign convention above)
+  Eigen::MatrixXd scores;         ///< PC = Z E, N × n (dimensionless)
+  Eigen::VectorXd vaf;            ///< λ_k / Σλ
+  Eigen::VectorXd cumulativeVaf;  ///< Σ_{i≤k} VAF_i; last entry = 1
 };
 
 /// Reconstruction of Q from the first n* components.
@@ -123,8 +123,8 @@ struct SubjectSummary {
 
 /// Options of a full synergy analysis.
 struct SynergyOptions {
-  int nstar = 1;             ///< components kept for the reconstruction (1..n)
-  bool perSubject = true;    ///< also run one PCA per subject block
+  int nstar = 1;           ///< components kept for the reconstruction (1..n)
+  bool perSubject = true;  ///< also run one PCA per subject block
 };
 
 /// Everything the synergy stage reports for one input.
@@ -132,9 +132,9 @@ struct SynergyResult {
   SynergyVariables variables = SynergyVariables::Other;
   std::vector<SynergyDof> dofs;
   PcaResult pooled;
-  Reconstruction reconstruction;           ///< pooled, with options.nstar
-  std::vector<PcaResult> subjects;         ///< one per block when options.perSubject
-  SubjectSummary subjectCumulativeVaf;     ///< Paper III Fig. 8
+  Reconstruction reconstruction;        ///< pooled, with options.nstar
+  std::vector<PcaResult> subjects;      ///< one per block when options.perSubject
+  SubjectSummary subjectCumulativeVaf;  ///< Paper III Fig. 8
   SubjectSummary subjectVaf;
   std::vector<std::string> warnings;
 };
@@ -142,12 +142,12 @@ struct SynergyResult {
 /// Runs the pooled PCA, the reconstruction and (optionally) the per-subject PCAs, reusing its
 /// buffers between calls. One analyzer per thread.
 class SynergyAnalyzer {
-public:
+ public:
   /// The returned reference stays valid until the next run().
   const SynergyResult& run(const SynergyInput& input, const SynergyOptions& options);
   const SynergyResult& result() const { return result_; }
 
-private:
+ private:
   SynergyResult result_;
 };
 
@@ -163,11 +163,11 @@ struct CablePopulation;
 /// One subject's kinematics and the analysed window for angle synergies.
 struct SynergySubjectKinematics {
   std::string id;
-  double height = 0;                        ///< m (kept for the pulley stage; angles are not
-                                            ///< normalized)
-  const Kinematics* kinematics = nullptr;   ///< not owned; must outlive the call
-  double windowStart = 0;                   ///< s, normally the right initial contact
-  double windowEnd = 0;                     ///< s, the next right initial contact
+  double height = 0;                       ///< m (kept for the pulley stage; angles are not
+                                           ///< normalized)
+  const Kinematics* kinematics = nullptr;  ///< not owned; must outlive the call
+  double windowStart = 0;                  ///< s, normally the right initial contact
+  double windowEnd = 0;                    ///< s, the next right initial contact
 };
 
 /// Joint flexion angles (Z of the Z-X-Y Cardan sequence: hip, knee, ankle × right, left) or

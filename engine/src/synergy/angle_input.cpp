@@ -45,9 +45,8 @@ SynergyInput angleSynergyInput(const std::vector<SynergySubjectKinematics>& subj
   static const char* segNames[3] = {"thigh", "shank", "foot"};
   for (int side = 0; side < 2; ++side)
     for (int j = 0; j < 3; ++j)
-      in.dofs.push_back({std::string(joints ? jointNames[j] : segNames[j]) +
-                             (side == 0 ? " R" : " L"),
-                         j, side});
+      in.dofs.push_back(
+          {std::string(joints ? jointNames[j] : segNames[j]) + (side == 0 ? " R" : " L"), j, side});
   const int S = static_cast<int>(subjects.size());
   in.Q.resize(S * kCycleSamples, 6);
   Eigen::VectorXd signal;
@@ -77,10 +76,10 @@ SynergyInput angleSynergyInput(const std::vector<SynergySubjectKinematics>& subj
               sub.windowStart + (sub.windowEnd - sub.windowStart) * i / (kCycleSamples - 1);
           const double v = sampleAt(k, signal, t);
           if (!std::isfinite(v)) {
-            const ErrorLocation loc{"subject " + sub.id, -1,
-                                    static_cast<std::int64_t>(std::llround((t - k.startTime) *
-                                                                           k.rate)),
-                                    -1, in.dofs[col].name};
+            const ErrorLocation loc{
+                "subject " + sub.id, -1,
+                static_cast<std::int64_t>(std::llround((t - k.startTime) * k.rate)), -1,
+                in.dofs[col].name};
             throw InputError(loc, "angle missing or not finite at t = " + std::to_string(t) +
                                       " s (window " + std::to_string(sub.windowStart) + "–" +
                                       std::to_string(sub.windowEnd) + " s)");

@@ -35,7 +35,8 @@ SynergyInput cableSynergyInput(const CableResult& cables, const CablePopulation*
                                   " DOF: the synergy stage needs all six cables");
       }
       for (int s = 0; s < S; ++s) {
-        in.Q.block(s * kCycleSamples, col, kCycleSamples, 1) = r->extensionPerHeight.perSubject.col(s);
+        in.Q.block(s * kCycleSamples, col, kCycleSamples, 1) =
+            r->extensionPerHeight.perSubject.col(s);
         in.tension.block(s * kCycleSamples, col, kCycleSamples, 1) = r->tension.perSubject.col(s);
       }
     }

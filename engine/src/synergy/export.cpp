@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
-#include <unistd.h>
 
 namespace exo {
 
@@ -71,8 +71,8 @@ void writePulleyTableCsv(const std::string& path, const PulleyDesign& design) {
   for (const Pulley& p : design.pulleys) {
     os << jointText(p) << ',' << legText(p) << ',' << p.motor + 1 << ',' << num(p.radius) << ','
        << p.direction << ',' << num(p.travel) << ',' << num(p.turns) << ','
-       << num(p.cascadeCoefficient) << ',' << num(p.angleOffset) << ','
-       << (p.belowMinimum ? 1 : 0) << '\n';
+       << num(p.cascadeCoefficient) << ',' << num(p.angleOffset) << ',' << (p.belowMinimum ? 1 : 0)
+       << '\n';
   }
   writeFileAtomically(path, os.str());
 }
@@ -111,10 +111,10 @@ void writePulleyTableJson(const std::string& path, const PulleyDesign& design) {
   for (const JointTransmission& t : design.transmission) {
     nlohmann::json nodes = nlohmann::json::array();
     for (const TransmissionNode& n : t.nodes) {
-      nlohmann::json x = {{"kind", n.kind == TransmissionNode::Kind::MotorPulley ? "motorPulley"
-                                                                               : "movingPulley"},
-                          {"output", n.output},
-                          {"gainToJoint", n.gainToJoint}};
+      nlohmann::json x = {
+          {"kind", n.kind == TransmissionNode::Kind::MotorPulley ? "motorPulley" : "movingPulley"},
+          {"output", n.output},
+          {"gainToJoint", n.gainToJoint}};
       if (n.kind == TransmissionNode::Kind::MotorPulley) {
         x["motor"] = n.motor + 1;
         x["radius_m"] = n.radius;

@@ -15,10 +15,14 @@ namespace exo {
 
 const char* synergyVariablesName(SynergyVariables v) {
   switch (v) {
-    case SynergyVariables::CableExtensions: return "cables";
-    case SynergyVariables::JointAngles: return "joints";
-    case SynergyVariables::SegmentAngles: return "segments";
-    case SynergyVariables::Other: break;
+    case SynergyVariables::CableExtensions:
+      return "cables";
+    case SynergyVariables::JointAngles:
+      return "joints";
+    case SynergyVariables::SegmentAngles:
+      return "segments";
+    case SynergyVariables::Other:
+      break;
   }
   return "other";
 }
@@ -99,10 +103,10 @@ void computePca(const Eigen::Ref<const Eigen::MatrixXd>& Q, PcaResult& out,
   const Eigen::Index n = Q.cols();
   if (n < 1) throw InputError(where(context, -1), "no variables (Q has no columns)");
   if (N < n + 1)
-    throw InputError(where(context, -1),
-                     "too few samples for a PCA of " + std::to_string(n) + " variables: " +
-                         std::to_string(N) + " rows, at least " + std::to_string(n + 1) +
-                         " needed");
+    throw InputError(where(context, -1), "too few samples for a PCA of " + std::to_string(n) +
+                                             " variables: " + std::to_string(N) +
+                                             " rows, at least " + std::to_string(n + 1) +
+                                             " needed");
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index i = 0; i < N; ++i)
       if (!std::isfinite(Q(i, j)))
@@ -189,8 +193,7 @@ void reconstruct(const PcaResult& pca, const Eigen::Ref<const Eigen::MatrixXd>& 
   }
   out.nstar = nstar;
   out.Qhat.resize(N, n);
-  out.Qhat.noalias() =
-      pca.scores.leftCols(nstar) * pca.eigenvectors.leftCols(nstar).transpose();
+  out.Qhat.noalias() = pca.scores.leftCols(nstar) * pca.eigenvectors.leftCols(nstar).transpose();
   for (Eigen::Index j = 0; j < n; ++j)
     out.Qhat.col(j) = out.Qhat.col(j) * pca.sd(j) + Eigen::VectorXd::Constant(N, pca.mean(j));
   out.rmse.resize(n);
@@ -284,9 +287,8 @@ std::string formatVafTable(const SynergyResult& result) {
       std::snprintf(buf, sizeof buf, "%4d %10.2f %12.2f %22s\n", static_cast<int>(k + 1),
                     100 * result.pooled.vaf(k), 100 * result.pooled.cumulativeVaf(k), "-");
     } else {
-      std::snprintf(buf, sizeof buf, "%4d %10.2f %12.2f %14.2f ± %5.2f\n",
-                    static_cast<int>(k + 1), 100 * result.pooled.vaf(k),
-                    100 * result.pooled.cumulativeVaf(k),
+      std::snprintf(buf, sizeof buf, "%4d %10.2f %12.2f %14.2f ± %5.2f\n", static_cast<int>(k + 1),
+                    100 * result.pooled.vaf(k), 100 * result.pooled.cumulativeVaf(k),
                     100 * result.subjectCumulativeVaf.mean(k),
                     100 * result.subjectCumulativeVaf.sd(k));
     }

@@ -76,8 +76,7 @@ Eigen::MatrixXd cascadeDisplacement(const Eigen::Ref<const Eigen::MatrixXd>& the
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(rows, n);
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index k = 0; k < ns; ++k)
-      out.col(j) += Ck[k] * radius(j, k) *
-                    (theta.col(k).array() + angleOffset(j, k)).matrix();
+      out.col(j) += Ck[k] * radius(j, k) * (theta.col(k).array() + angleOffset(j, k)).matrix();
   return out;
 }
 
