@@ -169,6 +169,7 @@ TEST(FiltfiltTrack, FillsShortGapsAndKeepsEndNaN) {
     t.row(i) << 1.2 * s, 0.9 + 0.02 * std::sin(2 * kPi * s), 0.1;
   }
   const exo::Track clean = exo::lowPass(t, 150.0, {}, "R.TT");
+  EXPECT_EQ((exo::lowPass(t, 150.0) - clean).norm(), 0.0);  // Track overload with defaults
   exo::Track holed = t;
   for (int i = 100; i < 108; ++i) holed.row(i).setConstant(std::nan(""));
   holed.row(0).setConstant(std::nan(""));

@@ -120,8 +120,9 @@ Eigen::VectorXd cubicSpline(const Eigen::VectorXd& t, const Eigen::VectorXd& y,
 /// (longer ones throw InputError naming `label` and the frames, or with throwOnLongGap = false
 /// stay NaN), then every NaN-free run is filtered on its own (each with its own reflective
 /// padding) and NaN frames stay NaN. `report` (optional) receives what the gap filling did.
-Track lowPass(const Track& track, double fs, const LowPass& lp, const std::string& label,
-              int maxGap = 10, GapReport* report = nullptr, bool throwOnLongGap = true);
+Track lowPass(const Track& track, double fs, const LowPass& lp = {},
+              const std::string& label = "marker", int maxGap = 10, GapReport* report = nullptr,
+              bool throwOnLongGap = true);
 
 // ---------------------------------------------------------------------------------------------
 // Resampling
