@@ -27,9 +27,11 @@ void help(std::ostream& os) {
         "  subject,source,side,joint,frame,stride,percent,x,y,z\n"
         "frame = distal (distal segment axes: X anterior, Y proximal, Z right; +Z = hip flexor,\n"
         "knee extensor, ankle dorsiflexor) or lab (X forward, Y up, Z right). stride = index,\n"
-        "'mean' or 'sd' (over strides for a subject; subject 'population' = mean/sd over subjects).\n"
+        "'mean' or 'sd' (over strides for a subject; subject 'population' = mean/sd over "
+        "subjects).\n"
         "--compare-reference prints r and RMS against each subject's WBDS knt curves.\n"
-        "Population folders: subjects.csv (id, sex, age, height, mass, Files) — docs/dynamics.md.\n";
+        "Population folders: subjects.csv (id, sex, age, height, mass, Files) — "
+        "docs/dynamics.md.\n";
 }
 
 struct Writer {
@@ -59,13 +61,16 @@ void writeSubject(Writer& w, const SubjectResult& r) {
     const LegResult& leg = r.legs[s];
     for (int j = 0; j < kJointCount; ++j) {
       const Joint joint = static_cast<Joint>(j);
-      for (auto [frame, name] : {std::pair{MomentFrame::Distal, "distal"}, std::pair{MomentFrame::Lab, "lab"}}) {
+      for (auto [frame, name] :
+           {std::pair{MomentFrame::Distal, "distal"}, std::pair{MomentFrame::Lab, "lab"}}) {
         for (std::size_t k = 0; k < leg.used.size(); ++k)
           w.curve(r.subject.id, src, static_cast<Side>(s), joint, name, std::to_string(k),
                   leg.used[k].moment(joint, frame));
         if (leg.hasStrides()) {
-          w.curve(r.subject.id, src, static_cast<Side>(s), joint, name, "mean", leg.meanMoment(joint, frame).mean);
-          w.curve(r.subject.id, src, static_cast<Side>(s), joint, name, "sd", leg.meanMoment(joint, frame).sd);
+          w.curve(r.subject.id, src, static_cast<Side>(s), joint, name, "mean",
+                  leg.meanMoment(joint, frame).mean);
+          w.curve(r.subject.id, src, static_cast<Side>(s), joint, name, "sd",
+                  leg.meanMoment(joint, frame).sd);
         }
       }
     }
@@ -102,10 +107,12 @@ void compareReference(const Population& pop, const PopulationResult& res) {
       if (!leg.hasStrides()) continue;
       for (int j = 0; j < kJointCount; ++j)
         for (int a = 0; a < 3; ++a) {
-          const ReferenceColumn c = wbdsMomentColumn(static_cast<Side>(s), static_cast<Joint>(j), a);
+          const ReferenceColumn c =
+              wbdsMomentColumn(static_cast<Side>(s), static_cast<Joint>(j), a);
           const int col = knt.column(c.name);
           if (col < 0) continue;
-          Eigen::VectorXd ours = c.factor * leg.meanMoment(static_cast<Joint>(j), c.frame).mean.col(a);
+          Eigen::VectorXd ours =
+              c.factor * leg.meanMoment(static_cast<Joint>(j), c.frame).mean.col(a);
           Eigen::VectorXd ref = knt.values.col(col);
           std::vector<double> x, y;
           for (int k = 0; k < ref.size(); ++k)
@@ -113,7 +120,8 @@ void compareReference(const Population& pop, const PopulationResult& res) {
           const Agreement g = agreement(Eigen::Map<Eigen::VectorXd>(x.data(), x.size()),
                                         Eigen::Map<Eigen::VectorXd>(y.data(), y.size()));
           std::printf("%-8s %-5s %-6s %-4c %7.3f %9.3f\n", o.subject.id.c_str(),
-                      sideName(static_cast<Side>(s)), jointName(static_cast<Joint>(j)), "XYZ"[a], g.r, g.rms);
+                      sideName(static_cast<Side>(s)), jointName(static_cast<Joint>(j)), "XYZ"[a],
+                      g.r, g.rms);
           sr[j][a] += g.r;
           se[j][a] += g.rms;
           ++n[j][a];
@@ -124,7 +132,8 @@ void compareReference(const Population& pop, const PopulationResult& res) {
     for (int a = 0; a < 3; ++a)
       if (n[j][a])
         std::printf("mean     %-5s %-6s %-4c %7.3f %9.3f  (%d legs)\n", "both",
-                    jointName(static_cast<Joint>(j)), "XYZ"[a], sr[j][a] / n[j][a], se[j][a] / n[j][a], n[j][a]);
+                    jointName(static_cast<Joint>(j)), "XYZ"[a], sr[j][a] / n[j][a],
+                    se[j][a] / n[j][a], n[j][a]);
 }
 
 int run(const Args& a) {
@@ -138,22 +147,36 @@ int run(const Args& a) {
       if (o == "--help" || o == "-h") {
         help(std::cout);
         return 0;
-      } else if (o == "--population") population = value(a, i);
-      else if (o == "--trial") trial = value(a, i);
-      else if (o == "--forces") forces = value(a, i);
-      else if (o == "--csv") csv = value(a, i);
-      else if (o == "--mass") mass = number(o, value(a, i));
-      else if (o == "--height") height = number(o, value(a, i));
-      else if (o == "--sex") sex = value(a, i);
-      else if (o == "--angle-driven") angle = true;
-      else if (o == "--compare-reference") compare = true;
-      else if (o == "--threads") po.threads = static_cast<int>(number(o, value(a, i)));
+      } else if (o == "--population")
+        population = value(a, i);
+      else if (o == "--trial")
+        trial = value(a, i);
+      else if (o == "--forces")
+        forces = value(a, i);
+      else if (o == "--csv")
+        csv = value(a, i);
+      else if (o == "--mass")
+        mass = number(o, value(a, i));
+      else if (o == "--height")
+        height = number(o, value(a, i));
+      else if (o == "--sex")
+        sex = value(a, i);
+      else if (o == "--angle-driven")
+        angle = true;
+      else if (o == "--compare-reference")
+        compare = true;
+      else if (o == "--threads")
+        po.threads = static_cast<int>(number(o, value(a, i)));
       else if (o == "--table") {
         const std::string t = value(a, i);
-        if (t == "deleva") po.pipeline.table = BspTable::DeLeva;
-        else if (t == "dempster") po.pipeline.table = BspTable::DempsterWinter;
-        else throw std::invalid_argument("--table must be deleva or dempster");
-      } else throw std::invalid_argument("unknown option " + o);
+        if (t == "deleva")
+          po.pipeline.table = BspTable::DeLeva;
+        else if (t == "dempster")
+          po.pipeline.table = BspTable::DempsterWinter;
+        else
+          throw std::invalid_argument("--table must be deleva or dempster");
+      } else
+        throw std::invalid_argument("unknown option " + o);
     }
     if (population.empty() == trial.empty())
       throw std::invalid_argument("give either --population DIR or --trial FILE");
@@ -178,7 +201,8 @@ int run(const Args& a) {
         continue;
       }
       ++ok;
-      for (const auto& w : s.result->warnings) std::cerr << "subject " << s.subject.id << ": " << w << "\n";
+      for (const auto& w : s.result->warnings)
+        std::cerr << "subject " << s.subject.id << ": " << w << "\n";
     }
     std::cerr << ok << " of " << res.subjects.size() << " subjects, " << res.strideCount()
               << " strides, " << dt << " s\n";
@@ -188,12 +212,16 @@ int run(const Args& a) {
         if (s.result) writeSubject(w, *s.result);
       for (int s = 0; s < 2; ++s)
         for (int j = 0; j < kJointCount; ++j)
-          for (auto [frame, name] : {std::pair{MomentFrame::Distal, "distal"}, std::pair{MomentFrame::Lab, "lab"}}) {
-            const CurveStats& st = res.meanMoment(static_cast<Side>(s), static_cast<Joint>(j), frame);
+          for (auto [frame, name] :
+               {std::pair{MomentFrame::Distal, "distal"}, std::pair{MomentFrame::Lab, "lab"}}) {
+            const CurveStats& st =
+                res.meanMoment(static_cast<Side>(s), static_cast<Joint>(j), frame);
             if (st.n == 0) continue;
             const char* src = angle ? "angle" : "marker";
-            w.curve("population", src, static_cast<Side>(s), static_cast<Joint>(j), name, "mean", st.mean);
-            w.curve("population", src, static_cast<Side>(s), static_cast<Joint>(j), name, "sd", st.sd);
+            w.curve("population", src, static_cast<Side>(s), static_cast<Joint>(j), name, "mean",
+                    st.mean);
+            w.curve("population", src, static_cast<Side>(s), static_cast<Joint>(j), name, "sd",
+                    st.sd);
           }
     }
     if (compare) compareReference(pop, res);
@@ -204,14 +232,17 @@ int run(const Args& a) {
   subject.id = "subject";
   subject.mass = mass;
   subject.height = height;
-  if (sex == "F" || sex == "f") subject.sex = Sex::Female;
-  else if (sex == "M" || sex == "m") subject.sex = Sex::Male;
+  if (sex == "F" || sex == "f")
+    subject.sex = Sex::Female;
+  else if (sex == "M" || sex == "m")
+    subject.sex = Sex::Male;
   else if (!sex.empty()) {
     std::cerr << "exosuit dynamics: --sex must be F or M\n";
     return 2;
   }
   if (!(mass > 0) || !(height > 0)) {
-    std::cerr << "exosuit dynamics: --mass KG and --height M (both > 0) are required with --trial\n";
+    std::cerr
+        << "exosuit dynamics: --mass KG and --height M (both > 0) are required with --trial\n";
     return 2;
   }
   std::vector<std::string> files{trial};

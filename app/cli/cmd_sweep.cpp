@@ -70,12 +70,18 @@ int run(const Args& args) {
       return 2;
     }
     const std::string& v = args[++i];
-    if (a == "--design") designFile = v;
-    else if (a == "--population") dir = v;
-    else if (a == "--csv") csv = v;
-    else if (a == "--x") xs = v;
-    else if (a == "--y") ys = v;
-    else if (a == "--threads") threads = std::max(1, std::atoi(v.c_str()));
+    if (a == "--design")
+      designFile = v;
+    else if (a == "--population")
+      dir = v;
+    else if (a == "--csv")
+      csv = v;
+    else if (a == "--x")
+      xs = v;
+    else if (a == "--y")
+      ys = v;
+    else if (a == "--threads")
+      threads = std::max(1, std::atoi(v.c_str()));
     else if (a == "--subjects") {
       for (const auto& s : split(v, ','))
         if (!s.empty()) ids.push_back(s);

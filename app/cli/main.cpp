@@ -22,14 +22,17 @@ bool registerCommand(Command c) {
   return true;
 }
 
-const std::vector<Command>& commands() { return registry(); }
+const std::vector<Command>& commands() {
+  return registry();
+}
 
 }  // namespace exo::cli
 
 static void usage(std::ostream& os) {
   os << "usage: exosuit <command> [options]\n\ncommands:\n";
   for (const auto& c : exo::cli::commands())
-    os << "  " << c.name << std::string(c.name.size() < 14 ? 14 - c.name.size() : 1, ' ') << c.summary << "\n";
+    os << "  " << c.name << std::string(c.name.size() < 14 ? 14 - c.name.size() : 1, ' ')
+       << c.summary << "\n";
   os << "\n`exosuit <command> --help` describes a command's options.\n";
 }
 

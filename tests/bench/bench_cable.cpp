@@ -1,9 +1,9 @@
 // Cable stage timings (figures only, no assertions): one point moved → the population re-run of
 // that subsystem; every cable of the design; a 50 × 50 sweep on 2 threads. Uses the WBDS
 // thesis population when the population stage can load it, else a synthetic ten-subject one.
+#include "../engine/test_cable_fixture.hpp"
 #include "exo/cable.hpp"
 #include "exo/sweep.hpp"
-#include "../engine/test_cable_fixture.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -14,7 +14,8 @@ using namespace exo;
 namespace {
 
 std::shared_ptr<const CablePopulation> population() {
-  static std::shared_ptr<const CablePopulation> pop = []() -> std::shared_ptr<const CablePopulation> {
+  static std::shared_ptr<const CablePopulation> pop =
+      []() -> std::shared_ptr<const CablePopulation> {
     if (cablePopulationAvailable()) {
       try {
         auto real = loadCablePopulation(std::string(EXO_SHARED_DATA) + "/wbds");

@@ -25,8 +25,12 @@ struct LegPose {
 };
 
 inline constexpr double kThigh = 0.42, kShank = 0.41, kFoot = 0.22;
-inline Vec3 hipLocal(Side s) { return Vec3(-0.07, -0.08, s == Side::Right ? 0.085 : -0.085); }
-inline Vec3 heelLocal(Side s) { return Vec3(-0.06, -0.055, s == Side::Right ? 0.006 : -0.006); }
+inline Vec3 hipLocal(Side s) {
+  return Vec3(-0.07, -0.08, s == Side::Right ? 0.085 : -0.085);
+}
+inline Vec3 heelLocal(Side s) {
+  return Vec3(-0.06, -0.055, s == Side::Right ? 0.006 : -0.006);
+}
 
 /// Forward kinematics of the chain. Knee flexion rotates the shank backwards (−Z), ankle
 /// dorsiflexion the foot upwards (+Z); adduction/rotation are mirrored for the left leg.

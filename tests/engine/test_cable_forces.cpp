@@ -109,8 +109,8 @@ TEST(CableForces, MotorQuantitiesFollowTheTransmission) {
                     a.gearRatio * r->reelSpeed.perSubject(i, s) / a.pulleyRadius, 1e-9);
         EXPECT_NEAR(r->power.perSubject(i, s), T * r->reelSpeed.perSubject(i, s), 1e-12);
         if (i > 0 && i < 100) {
-          const double v = (r->extension.perSubject(i + 1, s) - r->extension.perSubject(i - 1, s)) /
-                           (2 * dt);
+          const double v =
+              (r->extension.perSubject(i + 1, s) - r->extension.perSubject(i - 1, s)) / (2 * dt);
           EXPECT_NEAR(r->reelSpeed.perSubject(i, s), v, 1e-12);
         }
         EXPECT_NEAR(r->motorPosition.perSubject(i, s),
@@ -147,9 +147,8 @@ TEST(CableForces, BodyStiffnessInverseReproducesTheLaw) {
   EXPECT_EQ(bodyCompression(law, 0), 0.0);
   EXPECT_EQ(bodyCompression(law, -5), 0.0);
   // 100 N compresses the body by (−b + √(b² + 4a·100)) / 2a = 0.1008… m (Paper II: up to ~11 cm).
-  EXPECT_NEAR(bodyCompression(law, 100), (-99.546 + std::sqrt(99.546 * 99.546 + 4 * 8899.7 * 100)) /
-                                             (2 * 8899.7),
-              1e-15);
+  EXPECT_NEAR(bodyCompression(law, 100),
+              (-99.546 + std::sqrt(99.546 * 99.546 + 4 * 8899.7 * 100)) / (2 * 8899.7), 1e-15);
   std::printf("x_b(100 N) = %.5f m, x_b(150 N) = %.5f m\n", bodyCompression(law, 100),
               bodyCompression(law, 150));
   const BodyStiffness linear{true, 0.0, 500.0};
@@ -284,8 +283,8 @@ TEST(CableSampling, SamplesTheStrideFromKinematics) {
                                             legSegment(side, LegSegment::Shank),
                                             legSegment(side, LegSegment::Foot)};
       for (int g = 0; g < 4; ++g) {
-        k.segments[static_cast<int>(ids[static_cast<std::size_t>(g)])].R[static_cast<std::size_t>(f)] =
-            p.R[static_cast<std::size_t>(g)];
+        k.segments[static_cast<int>(ids[static_cast<std::size_t>(g)])]
+            .R[static_cast<std::size_t>(f)] = p.R[static_cast<std::size_t>(g)];
         k.segments[static_cast<int>(ids[static_cast<std::size_t>(g)])].origin.row(f) =
             p.o[static_cast<std::size_t>(g)].transpose();
       }
@@ -317,10 +316,12 @@ TEST(CableSampling, SamplesTheStrideFromKinematics) {
     const double phi = i < kCycleSamples ? i / 100.0 : 0.52;
     const LegPose p = poseOf(Side::Left, gaitConfig(Side::Left, phi));
     for (int r = 0; r < 3; ++r) {
-      worst = std::max(worst, std::abs(s.legs[1].seg[2].o[static_cast<std::size_t>(r)][i] - p.o[2][r]));
+      worst =
+          std::max(worst, std::abs(s.legs[1].seg[2].o[static_cast<std::size_t>(r)][i] - p.o[2][r]));
       for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(s.legs[1].seg[3].R[static_cast<std::size_t>(3 * r + c)][i] -
-                                         p.R[3](r, c)));
+        worst = std::max(
+            worst,
+            std::abs(s.legs[1].seg[3].R[static_cast<std::size_t>(3 * r + c)][i] - p.R[3](r, c)));
     }
   }
   std::printf("sampling: max pose interpolation error %.2e\n", worst);

@@ -14,8 +14,8 @@ using namespace exo::testing;
 namespace {
 
 CableSubsystem hipCable(Side s) {
-  CableSubsystem c = defaultDesign().subsystems[static_cast<std::size_t>(
-      defaultDesign().find(Joint::Hip, s))];
+  CableSubsystem c =
+      defaultDesign().subsystems[static_cast<std::size_t>(defaultDesign().find(Joint::Hip, s))];
   return c;
 }
 

@@ -37,8 +37,8 @@ TEST(CablePopulation, DefaultDesignReproducesPaperIIInRange) {
     const CableSubjectSummary& h = hip->summary[s];
     const CableSubjectSummary& a = ankle->summary[s];
     std::printf("%-4s %10.1f %12.1f %10.1f %12.1f %6.0f–%-5.0f %12.1f %11.1f\n",
-                pop->subjects[s].id.c_str(), h.peakTension, 1e3 * h.peakMotorTorque,
-                a.peakTension, 1e3 * a.peakMotorTorque, h.longestIdle.start, h.longestIdle.end,
+                pop->subjects[s].id.c_str(), h.peakTension, 1e3 * h.peakMotorTorque, a.peakTension,
+                1e3 * a.peakMotorTorque, h.longestIdle.start, h.longestIdle.end,
                 100 * h.maxShortening, 100 * a.maxShortening);
     hipTorqueMean += h.peakMotorTorque / 10;
     ankleTorqueMean += a.peakMotorTorque / 10;
@@ -111,8 +111,9 @@ TEST(CablePopulation, LeftAndRightLegsAgree) {
       sr += r->summary[s].maxShortening / 10;
       sl += l->summary[s].maxShortening / 10;
     }
-    std::printf("%s: mean peak tension R %.1f N, L %.1f N; mean max shortening R %.1f cm, L %.1f cm\n",
-                jointName(j), pr, pl, 100 * sr, 100 * sl);
+    std::printf(
+        "%s: mean peak tension R %.1f N, L %.1f N; mean max shortening R %.1f cm, L %.1f cm\n",
+        jointName(j), pr, pl, 100 * sr, 100 * sl);
     EXPECT_NEAR(pl / pr, 1.0, 0.4);
     EXPECT_NEAR(sl / sr, 1.0, 0.3);
   }

@@ -39,7 +39,8 @@ TEST(Design, DefaultsFollowMethodSection8) {
   const Design d = defaultDesign();
   ASSERT_EQ(d.subsystems.size(), 6u);
   validateDesign(d);
-  const CableSubsystem& hip = d.subsystems[static_cast<std::size_t>(d.find(Joint::Hip, Side::Right))];
+  const CableSubsystem& hip =
+      d.subsystems[static_cast<std::size_t>(d.find(Joint::Hip, Side::Right))];
   EXPECT_TRUE(hip.via.empty());
   EXPECT_EQ(hip.anchor.segment, PointSegment::Thigh);
   EXPECT_DOUBLE_EQ(hip.anchor.c, 0.6);
@@ -56,7 +57,8 @@ TEST(Design, DefaultsFollowMethodSection8) {
   EXPECT_DOUBLE_EQ(hip.body.b, 99.546);
   EXPECT_TRUE(hip.smoothDemand);
   EXPECT_DOUBLE_EQ(hip.smoothingCutoff, 10);
-  const CableSubsystem& knee = d.subsystems[static_cast<std::size_t>(d.find(Joint::Knee, Side::Left))];
+  const CableSubsystem& knee =
+      d.subsystems[static_cast<std::size_t>(d.find(Joint::Knee, Side::Left))];
   ASSERT_EQ(knee.via.size(), 1u);
   EXPECT_DOUBLE_EQ(knee.via[0].c, 0.8);
   EXPECT_DOUBLE_EQ(knee.via[0].ap, -0.06);
@@ -119,10 +121,10 @@ TEST(Design, EachInvalidFieldGetsItsOwnError) {
   const std::string base = toJson(defaultDesign());
   auto load = [](const std::string& s) { return [s] { designFromJson(s, "test.json"); }; };
   // fraction outside [0, 1]
-  expectFieldError(load(replaceOnce(base, "\"c\": 0.6", "\"c\": 1.2")),
-                   "subsystems[0].anchor.c", "[0, 1]");
-  expectFieldError(load(replaceOnce(base, "\"c\": 0.8", "\"c\": -0.1")),
-                   "subsystems[2].via[0].c", "[0, 1]");
+  expectFieldError(load(replaceOnce(base, "\"c\": 0.6", "\"c\": 1.2")), "subsystems[0].anchor.c",
+                   "[0, 1]");
+  expectFieldError(load(replaceOnce(base, "\"c\": 0.8", "\"c\": -0.1")), "subsystems[2].via[0].c",
+                   "[0, 1]");
   // negative radius
   expectFieldError(load(replaceOnce(base, "\"pulleyRadius\": 0.0126", "\"pulleyRadius\": -0.01")),
                    "subsystems[0].actuator.pulleyRadius", "radius must be > 0");
@@ -145,8 +147,9 @@ TEST(Design, EachInvalidFieldGetsItsOwnError) {
                    "subsystems[0].asistance", "unknown field");
   expectFieldError(load(replaceOnce(base, "\"segment\": \"thigh\"", "\"segment\": \"pelvis\"")),
                    "subsystems[0].anchor.segment", "unknown value 'pelvis'");
-  expectFieldError(load(R"({"schemaVersion": 1, "subsystems": [{"joint": "hip", "leg": "right"}]})"),
-                   "subsystems[0].anchor", "missing required field");
+  expectFieldError(
+      load(R"({"schemaVersion": 1, "subsystems": [{"joint": "hip", "leg": "right"}]})"),
+      "subsystems[0].anchor", "missing required field");
   // anchor proximal to the joint
   expectFieldError(
       load(replaceOnce(base, "\"segment\": \"shank\"", "\"segment\": \"thigh\"")),  // knee R anchor
@@ -159,7 +162,8 @@ TEST(Design, EachInvalidFieldGetsItsOwnError) {
 TEST(Design, ZeroLengthCableSegmentIsRefused) {
   Design d = defaultDesign();
   const int k = d.find(Joint::Ankle, Side::Right);
-  d.subsystems[static_cast<std::size_t>(k)].via[1] = d.subsystems[static_cast<std::size_t>(k)].via[0];
+  d.subsystems[static_cast<std::size_t>(k)].via[1] =
+      d.subsystems[static_cast<std::size_t>(k)].via[0];
   expectFieldError([&] { validateDesign(d, "test.json"); },
                    "subsystems[" + std::to_string(k) + "].via[1]", "zero-length cable segment");
   Design e = defaultDesign();
@@ -174,7 +178,8 @@ TEST(Design, UnknownSchemaVersionIsRefusedWithoutTouchingTheDesign) {
   Design loaded = defaultDesign();
   loaded.subsystems[0].anchor.c = 0.55;
   const Design before = loaded;
-  std::string js = replaceOnce(toJson(defaultDesign()), "\"schemaVersion\": 1", "\"schemaVersion\": 2");
+  std::string js =
+      replaceOnce(toJson(defaultDesign()), "\"schemaVersion\": 1", "\"schemaVersion\": 2");
   expectFieldError([&] { loaded = designFromJson(js, "test.json"); }, "schemaVersion",
                    "unsupported design schema version 2");
   EXPECT_TRUE(loaded == before);

@@ -24,8 +24,12 @@ struct Sine {
   double dd(double t) const { return -A * w * w * std::sin(w * t + p); }
 };
 
-Eigen::Vector2d u(double th) { return {std::cos(th), std::sin(th)}; }
-Eigen::Vector2d uPerp(double th) { return {-std::sin(th), std::cos(th)}; }
+Eigen::Vector2d u(double th) {
+  return {std::cos(th), std::sin(th)};
+}
+Eigen::Vector2d uPerp(double th) {
+  return {-std::sin(th), std::cos(th)};
+}
 
 /// Point q − d·u(θ) − e·u⊥(θ) and its acceleration, for q with acceleration qa.
 void bodyPoint(const Eigen::Vector2d& q, const Eigen::Vector2d& qa, const Sine& th, double t,
@@ -33,10 +37,13 @@ void bodyPoint(const Eigen::Vector2d& q, const Eigen::Vector2d& qa, const Sine& 
   const double a = th.f(t), ad = th.d(t), add = th.dd(t);
   p = q - dAlong * u(a) - eAcross * uPerp(a);
   // d/dt u = θ̇ u⊥, d/dt u⊥ = −θ̇ u
-  pa = qa - dAlong * (add * uPerp(a) - ad * ad * u(a)) - eAcross * (-add * u(a) - ad * ad * uPerp(a));
+  pa = qa - dAlong * (add * uPerp(a) - ad * ad * u(a)) -
+       eAcross * (-add * u(a) - ad * ad * uPerp(a));
 }
 
-Vec3 v3(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0.0}; }
+Vec3 v3(const Eigen::Vector2d& v) {
+  return {v.x(), v.y(), 0.0};
+}
 
 }  // namespace
 
@@ -49,7 +56,8 @@ TEST(DynamicsChain, PlanarInputEqualsPaperIModel) {
   const std::array<double, 3> mass{1.09, 3.49, 7.5};  // kg
   const std::array<double, 3> Iz{0.0035, 0.049, 0.1238};
   // Segment angles of the distal → proximal axis (Paper I α, β, γ).
-  const std::array<Sine, 3> th{Sine{M_PI + 0.1, 0.35, 5.7, 0.3}, Sine{M_PI / 2 + 0.1, 0.6, 5.7, 1.1},
+  const std::array<Sine, 3> th{Sine{M_PI + 0.1, 0.35, 5.7, 0.3},
+                               Sine{M_PI / 2 + 0.1, 0.6, 5.7, 1.1},
                                Sine{M_PI / 2 - 0.1, 0.4, 5.7, 2.0}};
   std::array<ChainSegment, 3> model3;
   std::array<PlanarSegment, 3> model2;
@@ -63,8 +71,10 @@ TEST(DynamicsChain, PlanarInputEqualsPaperIModel) {
   for (int k = 0; k < 50; ++k) {
     const double t = 0.02 * k;
     // hip: forward motion with vertical and fore-aft oscillation
-    const Eigen::Vector2d hip(1.2 * t + 0.02 * std::sin(11 * t), 0.9 + 0.03 * std::sin(11.4 * t + 0.2));
-    const Eigen::Vector2d hipA(-0.02 * 121 * std::sin(11 * t), -0.03 * 11.4 * 11.4 * std::sin(11.4 * t + 0.2));
+    const Eigen::Vector2d hip(1.2 * t + 0.02 * std::sin(11 * t),
+                              0.9 + 0.03 * std::sin(11.4 * t + 0.2));
+    const Eigen::Vector2d hipA(-0.02 * 121 * std::sin(11 * t),
+                               -0.03 * 11.4 * 11.4 * std::sin(11.4 * t + 0.2));
     std::array<Eigen::Vector2d, 4> joint, jointA;  // hip, knee, ankle, (unused)
     joint[0] = hip;
     jointA[0] = hipA;
@@ -113,10 +123,10 @@ TEST(DynamicsChain, PlanarInputEqualsPaperIModel) {
 // GRF times its lever arm minus the foot-weight term; knee and hip add their segments' weight.
 TEST(DynamicsChain, StaticStandingMatchesLeverArms) {
   const double mf = 1.0875, ms = 3.4875, mt = 7.5, g = 9.81;
-  const double F = 367.9;        // N, half body weight
-  const double xAnkle = 0.0;     // ankle over the origin, 8 cm above the floor
-  const double dCop = 0.045;     // COP 4.5 cm in front of the ankle
-  const double cFoot = 0.06;     // foot COM 6 cm in front of the ankle
+  const double F = 367.9;                    // N, half body weight
+  const double xAnkle = 0.0;                 // ankle over the origin, 8 cm above the floor
+  const double dCop = 0.045;                 // COP 4.5 cm in front of the ankle
+  const double cFoot = 0.06;                 // foot COM 6 cm in front of the ankle
   const double xKnee = 0.012, xHip = -0.01;  // slight knee/hip offsets (m)
   std::array<ChainSegment, 3> model;
   std::array<SegmentState, 3> s;
@@ -179,8 +189,7 @@ TEST(DynamicsChain, PureRotationGyroscopicTerm) {
   EXPECT_NEAR(r[0].force.y(), 2.0 * 9.81, 1e-12);
 
   // Same body, rotated: the lab-frame inertia R I Rᵀ must give R (ω_b × I ω_b).
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())).toRotationMatrix();
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized())).toRotationMatrix();
   s[0].R = R;
   s[0].omega = R * Vec3(wx, wy, 0);
   solveChain(model, s, ExternalWrench{}, r);

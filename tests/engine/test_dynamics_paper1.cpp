@@ -18,7 +18,8 @@ using namespace exo;
 
 namespace {
 
-const std::vector<std::string> kSubjects{"27", "28", "29", "31", "33", "34", "35", "37", "41", "42"};
+const std::vector<std::string> kSubjects{"27", "28", "29", "31", "33",
+                                         "34", "35", "37", "41", "42"};
 
 /// Minimal reader of a WBDS per-cent curve file (tab separated, one header row, NaN allowed).
 std::map<std::string, Eigen::VectorXd> readCurves(const std::string& path) {
@@ -50,7 +51,8 @@ std::map<std::string, Eigen::VectorXd> readCurves(const std::string& path) {
 Eigen::VectorXd populationMean(const std::string& kind, const std::string& column) {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(kCycleSamples), n = sum;
   for (const auto& id : kSubjects) {
-    auto c = readCurves(std::string(EXO_SHARED_DATA) + "/wbds/WBDS" + id + "walkOC" + kind + ".txt");
+    auto c =
+        readCurves(std::string(EXO_SHARED_DATA) + "/wbds/WBDS" + id + "walkOC" + kind + ".txt");
     const Eigen::VectorXd& v = c.at(column);
     for (int i = 0; i < kCycleSamples; ++i)
       if (std::isfinite(v(i))) sum(i) += v(i), n(i) += 1;
@@ -58,15 +60,17 @@ Eigen::VectorXd populationMean(const std::string& kind, const std::string& colum
   return sum.cwiseQuotient(n);
 }
 
-Eigen::Matrix3d rotZ(double phi) { return Eigen::AngleAxisd(phi, Vec3::UnitZ()).toRotationMatrix(); }
+Eigen::Matrix3d rotZ(double phi) {
+  return Eigen::AngleAxisd(phi, Vec3::UnitZ()).toRotationMatrix();
+}
 
 }  // namespace
 
 TEST(PaperI, Table1AverageSubject) {
   const PaperISubject s = paperIAverageSubject();
-  EXPECT_NEAR(s.segmentMass[2], 7.5000, 5e-5);   // thigh
-  EXPECT_NEAR(s.segmentMass[1], 3.4875, 5e-5);   // shank ("pierna")
-  EXPECT_NEAR(s.segmentMass[0], 1.0875, 5e-5);   // foot
+  EXPECT_NEAR(s.segmentMass[2], 7.5000, 5e-5);  // thigh
+  EXPECT_NEAR(s.segmentMass[1], 3.4875, 5e-5);  // shank ("pierna")
+  EXPECT_NEAR(s.segmentMass[0], 1.0875, 5e-5);  // foot
   EXPECT_NEAR(s.thoraxMass, 16.2000, 5e-5);
   EXPECT_NEAR(s.segmentLength[0], 0.2660, 5e-5);
   EXPECT_NEAR(s.segmentLength[1], 0.4305, 5e-5);
@@ -87,7 +91,7 @@ TEST(PaperI, Table1AverageSubject) {
 TEST(PaperI, AverageSubjectEndToEnd) {
   const PaperISubject ps = paperIAverageSubject();
   const double M = ps.mass, H = ps.height;
-  const double T = 1.10;  // s, stride time of the WBDS older adults at comfortable speed
+  const double T = 1.10;            // s, stride time of the WBDS older adults at comfortable speed
   const int N = kCycleSamples - 1;  // samples per cycle (0 %..99 %), periodic
   const double rate = N / T;
   const double deg = M_PI / 180;
@@ -125,7 +129,8 @@ TEST(PaperI, AverageSubjectEndToEnd) {
   vx.array() -= vx.mean();
   vy.array() -= vy.mean();
   px(0) = 0, py(0) = 0.92;
-  for (int i = 1; i < F; ++i) px(i) = px(i - 1) + (1.2 + vx(i)) / rate, py(i) = py(i - 1) + vy(i) / rate;
+  for (int i = 1; i < F; ++i)
+    px(i) = px(i - 1) + (1.2 + vx(i)) / rate, py(i) = py(i - 1) + vy(i) / rate;
 
   // Foot geometry in the foot frame (X heel → toe, Y up, origin at the ankle centre).
   const double Lf = ps.segmentLength[0];
@@ -157,8 +162,10 @@ TEST(PaperI, AverageSubjectEndToEnd) {
   for (int i = 0; i < F; ++i) {
     theta[i] = paperISegmentAngles(at(ankle, i), at(knee, i), at(hip, i));
     const Vec3 H3(px(i), py(i), 0.1);
-    const Vec3 K3 = H3 - ps.segmentLength[2] * Vec3(std::cos(theta[i][2]), std::sin(theta[i][2]), 0);
-    const Vec3 A3 = K3 - ps.segmentLength[1] * Vec3(std::cos(theta[i][1]), std::sin(theta[i][1]), 0);
+    const Vec3 K3 =
+        H3 - ps.segmentLength[2] * Vec3(std::cos(theta[i][2]), std::sin(theta[i][2]), 0);
+    const Vec3 A3 =
+        K3 - ps.segmentLength[1] * Vec3(std::cos(theta[i][1]), std::sin(theta[i][1]), 0);
     pelvis.R[i] = Eigen::Matrix3d::Identity();
     pelvis.origin.row(i) = H3.transpose();
     thigh.R[i] = rotZ(theta[i][2] - M_PI / 2);

@@ -55,8 +55,9 @@ struct Summary {
   }
 };
 
-Summary evaluate(const char* title,
-                 const std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>>& all) {
+Summary evaluate(
+    const char* title,
+    const std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>>& all) {
   Summary sum;
   std::printf("\n%s\n%-8s %-5s %-6s %-6s %-4s %7s %9s\n", title, "subject", "side", "stride",
               "joint", "axis", "r", "RMS");
@@ -123,7 +124,8 @@ TEST(WbdsValidation, MarkerDriven) {
   std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>> all;
   for (const SubjectInfo& s : subjects()) {
     all.emplace_back(s, markerDriven(s));
-    for (const auto& w : all.back().second->warnings) std::printf("  [%s] %s\n", s.id.c_str(), w.c_str());
+    for (const auto& w : all.back().second->warnings)
+      std::printf("  [%s] %s\n", s.id.c_str(), w.c_str());
   }
   const Summary sum = evaluate("Marker-driven vs WBDS knt", all);
   EXPECT_EQ(sum.subjectZ.size(), 10u) << "every subject has at least one stride on a plate";

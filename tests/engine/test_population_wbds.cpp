@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -27,14 +27,16 @@ bool anyContains(const std::vector<std::string>& v, const std::string& what) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("exo_population_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("exo_population_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
 /// Copy of a WBDS marker file with marker `label` blanked (NaN) on data rows [r0, r1].
-void writeWithGap(const std::string& src, const fs::path& dst, const std::string& label, int r0, int r1) {
+void writeWithGap(const std::string& src, const fs::path& dst, const std::string& label, int r0,
+                  int r1) {
   std::ifstream in(src);
   std::ofstream out(dst);
   std::string line;
@@ -52,7 +54,8 @@ void writeWithGap(const std::string& src, const fs::path& dst, const std::string
     std::vector<std::string> fields;
     while (std::getline(ss, f, '\t')) fields.push_back(f);
     for (std::size_t c = 0; c < fields.size() && c < head.size(); ++c)
-      if (row >= r0 && row <= r1 && head[c].rfind(label, 0) == 0 && head[c].size() == label.size() + 1)
+      if (row >= r0 && row <= r1 && head[c].rfind(label, 0) == 0 &&
+          head[c].size() == label.size() + 1)
         fields[c] = "NaN";
     for (std::size_t c = 0; c < fields.size(); ++c) out << (c ? "\t" : "") << fields[c];
     out << "\n";
@@ -150,7 +153,8 @@ TEST(Population, UserFolderWithBadInputStillComputesTheRest) {
   ASSERT_TRUE(get("ok").result) << get("ok").error;
   EXPECT_GE(get("ok").result->legs[1].used.size(), 1u);
   EXPECT_FALSE(get("ok").result->plateMassEstimate == 0);
-  std::printf("WBDS 29 body mass from the plates: %.1f kg (listed 65.35)\n", get("ok").result->plateMassEstimate);
+  std::printf("WBDS 29 body mass from the plates: %.1f kg (listed 65.35)\n",
+              get("ok").result->plateMassEstimate);
   EXPECT_NEAR(get("ok").result->plateMassEstimate / 65.35, 1.0, 0.15);
 
   // missing file: a specific error naming the file, nothing else affected
@@ -159,7 +163,8 @@ TEST(Population, UserFolderWithBadInputStillComputesTheRest) {
 
   // markers without plates: computed, every stride skipped with the reason
   ASSERT_TRUE(get("noplate").result) << get("noplate").error;
-  EXPECT_EQ(get("noplate").result->legs[0].used.size() + get("noplate").result->legs[1].used.size(), 0u);
+  EXPECT_EQ(get("noplate").result->legs[0].used.size() + get("noplate").result->legs[1].used.size(),
+            0u);
   EXPECT_TRUE(anyContains(get("noplate").result->warnings, "no loaded plate"));
 
   // a 20-frame marker gap: the frames around it are dropped and named, strides crossing it are

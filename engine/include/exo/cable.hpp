@@ -53,24 +53,24 @@ struct SegmentSamples {
 /// Cached inputs of one leg: segment poses (pelvis, thigh, shank, foot), lengths, heel marker in
 /// the foot frame, hip centre in the pelvis frame, and biological flexion moments.
 struct LegSamples {
-  std::array<SegmentSamples, 4> seg;     ///< 0 pelvis, 1 thigh, 2 shank, 3 foot
-  std::array<double, 4> length{};        ///< m: pelvis width, thigh, shank, foot
-  Vec3 heelInFoot = Vec3::Zero();        ///< m, foot frame, mean over the window
-  Vec3 hipInPelvis = Vec3::Zero();       ///< m, pelvis frame, mean over the window
+  std::array<SegmentSamples, 4> seg;  ///< 0 pelvis, 1 thigh, 2 shank, 3 foot
+  std::array<double, 4> length{};     ///< m: pelvis width, thigh, shank, foot
+  Vec3 heelInFoot = Vec3::Zero();     ///< m, foot frame, mean over the window
+  Vec3 hipInPelvis = Vec3::Zero();    ///< m, pelvis frame, mean over the window
   /// Internal flexion moment proximal → distal about the distal Z axis (N·m), per joint.
   std::array<CycleSamples, kJointCount> moment;
   /// The same, low-passed at `smoothedCutoff` (zero-lag Butterworth, see docs/cables.md).
   std::array<CycleSamples, kJointCount> momentSmoothed;
-  double smoothedCutoff = 10;            ///< Hz
-  double referencePhase = 0;             ///< cycle fraction of the leg's own IC (reference sample)
+  double smoothedCutoff = 10;  ///< Hz
+  double referencePhase = 0;   ///< cycle fraction of the leg's own IC (reference sample)
 };
 
 /// One subject of a cable population. Plain value, read-only once built.
 struct CableSubject {
   std::string id;
-  double height = 0;          ///< m
-  double mass = 0;            ///< kg
-  double duration = 0;        ///< s, duration of the analysed window (sample spacing = duration/100)
+  double height = 0;    ///< m
+  double mass = 0;      ///< kg
+  double duration = 0;  ///< s, duration of the analysed window (sample spacing = duration/100)
   std::array<LegSamples, 2> legs;  ///< by Side
   std::vector<std::string> notes;  ///< assumptions (e.g. left contact at 50 % assumed)
 };
@@ -80,20 +80,20 @@ using FlexionMoments = std::array<std::array<Eigen::VectorXd, kJointCount>, 2>;
 
 /// What sampleCableSubject needs for one subject.
 struct CableSubjectInput {
-  SubjectInfo subject;           ///< id, height (required, m), mass (kg)
+  SubjectInfo subject;                     ///< id, height (required, m), mass (kg)
   const Kinematics* kinematics = nullptr;  ///< the trial's kinematics
-  Stride stride;                 ///< the analysed window (normally a right stride)
+  Stride stride;                           ///< the analysed window (normally a right stride)
   /// Time (s) of the other leg's initial contact used as its reference; NaN: from
   /// stride.contralateralContact, else 50 % of the window (a note says so).
   double otherContactTime = std::numeric_limits<double>::quiet_NaN();
-  FlexionMoments moments;        ///< per kinematic frame; empty vectors = zero moment (noted)
+  FlexionMoments moments;  ///< per kinematic frame; empty vectors = zero moment (noted)
   /// Alternative per side/joint: the moment already sampled on the window's kCycleSamples
   /// instants (N·m), e.g. a leg's own stride curve phase-shifted onto the window. A non-empty
   /// entry here takes precedence over `moments`.
   FlexionMoments cycleMoments;
   /// Where the moments came from, per side (for the result notes), e.g. "plate stride 2".
   std::array<std::string, 2> momentSource;
-  double smoothingCutoff = 10;   ///< Hz, cut-off of the cached smoothed moments
+  double smoothingCutoff = 10;  ///< Hz, cut-off of the cached smoothed moments
 };
 
 /// Samples a subject's kinematics and moments on the window's 101 instants (positions and
@@ -160,16 +160,16 @@ struct PhaseInterval {
 
 /// Scalars of one subject for one subsystem.
 struct CableSubjectSummary {
-  double peakTension = 0;        ///< N
-  double peakTensionPhase = 0;   ///< %
-  double peakMotorTorque = 0;    ///< N·m at the shaft
-  double peakMotorSpeed = 0;     ///< rad/s, max |ω_m|
-  double peakPower = 0;          ///< W, max |T·v|
-  double maxShortening = 0;      ///< m, −min Δl (≥ 0 when the cable shortens)
-  double maxLengthening = 0;     ///< m, max Δl
-  double maxElongation = 0;      ///< m, max e(T) (body + cable)
-  double peakSideMoment = 0;     ///< N·m, max |(X, Y)| of T·m at the subsystem's joint
-  double idleFraction = 0;       ///< fraction of cycle samples with T = 0
+  double peakTension = 0;               ///< N
+  double peakTensionPhase = 0;          ///< %
+  double peakMotorTorque = 0;           ///< N·m at the shaft
+  double peakMotorSpeed = 0;            ///< rad/s, max |ω_m|
+  double peakPower = 0;                 ///< W, max |T·v|
+  double maxShortening = 0;             ///< m, −min Δl (≥ 0 when the cable shortens)
+  double maxLengthening = 0;            ///< m, max Δl
+  double maxElongation = 0;             ///< m, max e(T) (body + cable)
+  double peakSideMoment = 0;            ///< N·m, max |(X, Y)| of T·m at the subsystem's joint
+  double idleFraction = 0;              ///< fraction of cycle samples with T = 0
   std::vector<PhaseInterval> idle;      ///< maximal runs of samples with T = 0
   std::vector<PhaseInterval> push;      ///< runs with kFlagPush
   std::vector<PhaseInterval> overload;  ///< runs with any overload flag
@@ -179,19 +179,19 @@ struct CableSubjectSummary {
 
 /// Everything computed for one subsystem over the population. Immutable once published.
 struct SubsystemResult {
-  int index = -1;                 ///< in Design::subsystems
-  CableSubsystem subsystem;       ///< the design values it was computed from
-  CurveSet length;                ///< m, path length
-  CurveSet extension;             ///< m, Δl = L − L(reference)
-  CurveSet extensionPerHeight;    ///< Δl / H
-  CurveSet demand;                ///< N·m, demanded flexion moment p·w·M_bio
-  CurveSet tension;               ///< N, ≥ 0
-  CurveSet motorTorque;           ///< N·m at the motor shaft, T r_p / (N η)
-  CurveSet reelSpeed;             ///< m/s, v = dΔl/dt
-  CurveSet motorSpeed;            ///< rad/s, N v / r_p
-  CurveSet power;                 ///< W, T·v (> 0: the body pulls cable out)
-  CurveSet elongation;            ///< m, e(T) = T/k_c + x_b(T)
-  CurveSet motorPosition;         ///< m, Δl − e(T)
+  int index = -1;               ///< in Design::subsystems
+  CableSubsystem subsystem;     ///< the design values it was computed from
+  CurveSet length;              ///< m, path length
+  CurveSet extension;           ///< m, Δl = L − L(reference)
+  CurveSet extensionPerHeight;  ///< Δl / H
+  CurveSet demand;              ///< N·m, demanded flexion moment p·w·M_bio
+  CurveSet tension;             ///< N, ≥ 0
+  CurveSet motorTorque;         ///< N·m at the motor shaft, T r_p / (N η)
+  CurveSet reelSpeed;           ///< m/s, v = dΔl/dt
+  CurveSet motorSpeed;          ///< rad/s, N v / r_p
+  CurveSet power;               ///< W, T·v (> 0: the body pulls cable out)
+  CurveSet elongation;          ///< m, e(T) = T/k_c + x_b(T)
+  CurveSet motorPosition;       ///< m, Δl − e(T)
   /// Moment arm per unit tension at every joint of the leg [joint][axis], m, distal-segment axes.
   std::array<std::array<CurveSet, 3>, kJointCount> momentArm;
   /// Cable moment T·m at every joint [joint][axis], N·m.
@@ -212,10 +212,10 @@ struct SubsystemResult {
 /// An evaluated design: one SubsystemResult per design subsystem (nullptr when disabled).
 /// Immutable snapshot; hold it as shared_ptr<const CableResult> in any thread.
 struct CableResult {
-  std::uint64_t revision = 0;     ///< increases with every evaluation of one evaluator
+  std::uint64_t revision = 0;  ///< increases with every evaluation of one evaluator
   Design design;
   std::vector<std::string> subjectIds;
-  std::vector<double> heights;    ///< m
+  std::vector<double> heights;  ///< m
   std::vector<std::shared_ptr<const SubsystemResult>> subsystems;
   /// The subsystem for a joint and leg, or nullptr.
   const SubsystemResult* find(Joint j, Side s) const;
@@ -247,7 +247,7 @@ CableWorkspacePtr makeCableWorkspace();
 /// Thread contract: one evaluator per thread (it keeps the previous result and scratch memory);
 /// the population and the results it returns are immutable and may be shared freely.
 class CableEvaluator {
-public:
+ public:
   explicit CableEvaluator(std::shared_ptr<const CablePopulation> population);
   ~CableEvaluator();
   CableEvaluator(const CableEvaluator&) = delete;
@@ -263,7 +263,7 @@ public:
   std::shared_ptr<const CableResult> last() const { return last_; }
   const CablePopulation& population() const { return *population_; }
 
-private:
+ private:
   std::shared_ptr<const SubsystemResult> compute(const Design& d, int index);
   std::shared_ptr<const CablePopulation> population_;
   CableWorkspacePtr ws_;
@@ -277,13 +277,13 @@ private:
 /// on the same workspace). Requires a validated subsystem.
 struct CableFrameData {
   int pointCount = 0;
-  const PoseSamples* pos = nullptr;   ///< [point·3 + axis] → per sample lab coordinates (m)
+  const PoseSamples* pos = nullptr;     ///< [point·3 + axis] → per sample lab coordinates (m)
   const PoseSamples* length = nullptr;  ///< path length per pose sample (m)
   /// Moment arm per unit tension [joint·3 + axis] (distal-segment axes, m).
   const PoseSamples* arm = nullptr;
-  const CycleSamples* demand = nullptr;   ///< N·m
-  const CycleSamples* tension = nullptr;  ///< N
-  const std::uint8_t* flags = nullptr;    ///< kCycleSamples flags
+  const CycleSamples* demand = nullptr;     ///< N·m
+  const CycleSamples* tension = nullptr;    ///< N
+  const std::uint8_t* flags = nullptr;      ///< kCycleSamples flags
   std::array<bool, kJointCount> crosses{};  ///< the cable has points distal to that joint
 };
 

@@ -40,16 +40,16 @@ const char* pointSegmentName(PointSegment s);  ///< "thigh", "shank", "foot", "h
 /// One via (trajectory) point or anchor point.
 struct CablePoint {
   PointSegment segment = PointSegment::Thigh;
-  double c = 0.5;   ///< fraction along the segment from its proximal end, [0, 1]
-  double ap = 0;    ///< m, + anterior / − posterior, segment X
-  double ml = 0;    ///< m, + lateral / − medial (mirrored between legs)
+  double c = 0.5;  ///< fraction along the segment from its proximal end, [0, 1]
+  double ap = 0;   ///< m, + anterior / − posterior, segment X
+  double ml = 0;   ///< m, + lateral / − medial (mirrored between legs)
   bool operator==(const CablePoint&) const = default;
 };
 
 /// Where the cable leaves the backpack (pelvis-fixed).
 struct BackpackExit {
   double backpackLength = 0.32;  ///< m behind the hip joint centre, ≥ 0
-  double t1 = 0;                 ///< height above the hip centre as a fraction of torso length, [0, 1]
+  double t1 = 0;  ///< height above the hip centre as a fraction of torso length, [0, 1]
   double torsoFraction = 0.288;  ///< torso length / body height (hip to shoulder, Winter), (0, 1]
   double ml = 0;                 ///< m, + lateral of the hip joint centre
   bool operator==(const BackpackExit&) const = default;
@@ -57,8 +57,8 @@ struct BackpackExit {
 
 /// A phase interval of the normalized cycle, in % (0–100). start > end wraps through 100 → 0.
 struct ActuationWindow {
-  double start = 0;   ///< %
-  double end = 100;   ///< %
+  double start = 0;  ///< %
+  double end = 100;  ///< %
   bool operator==(const ActuationWindow&) const = default;
 };
 
@@ -76,26 +76,26 @@ struct Actuator {
 /// Human-body stiffness law in series with the cable: F(x) = a x² + b x (N, x in m).
 struct BodyStiffness {
   bool enabled = true;
-  double a = 8899.7;   ///< N/m², ≥ 0
-  double b = 99.546;   ///< N/m, ≥ 0, a + b > 0
+  double a = 8899.7;  ///< N/m², ≥ 0
+  double b = 99.546;  ///< N/m, ≥ 0, a + b > 0
   bool operator==(const BodyStiffness&) const = default;
 };
 
 /// One cable serving one joint of one leg.
 struct CableSubsystem {
-  std::string name;                     ///< unique, e.g. "hip R"
+  std::string name;  ///< unique, e.g. "hip R"
   Joint joint = Joint::Hip;
   Side side = Side::Right;
-  bool enabled = true;                  ///< disabled subsystems are not evaluated
+  bool enabled = true;  ///< disabled subsystems are not evaluated
   BackpackExit exit;
-  std::vector<CablePoint> via;          ///< ordered from the backpack to the anchor
-  CablePoint anchor;                    ///< must lie distal to `joint`
-  double assistance = 0.3;              ///< fraction p of the biological moment, [0, 1]
+  std::vector<CablePoint> via;  ///< ordered from the backpack to the anchor
+  CablePoint anchor;            ///< must lie distal to `joint`
+  double assistance = 0.3;      ///< fraction p of the biological moment, [0, 1]
   std::vector<ActuationWindow> windows{ActuationWindow{}};  ///< where the demand is non-zero
-  bool smoothDemand = true;             ///< low-pass the biological moment (Paper II: 10 Hz)
-  double smoothingCutoff = 10;          ///< Hz, > 0
+  bool smoothDemand = true;     ///< low-pass the biological moment (Paper II: 10 Hz)
+  double smoothingCutoff = 10;  ///< Hz, > 0
   Actuator actuator;
-  double cableStiffness = 6e5;          ///< N/m, > 0
+  double cableStiffness = 6e5;  ///< N/m, > 0
   BodyStiffness body;
   bool operator==(const CableSubsystem&) const = default;
 

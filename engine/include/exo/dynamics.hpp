@@ -38,18 +38,18 @@ inline const Vec3 kGravity{0.0, -9.81, 0.0};
 
 /// Inertial model of one chain segment, in its own segment frame.
 struct ChainSegment {
-  double mass = 0;                                     ///< kg, > 0
-  Vec3 com = Vec3::Zero();                             ///< COM in segment coordinates (m)
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();   ///< about the COM, segment axes (kg·m²)
+  double mass = 0;                                    ///< kg, > 0
+  Vec3 com = Vec3::Zero();                            ///< COM in segment coordinates (m)
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, segment axes (kg·m²)
 };
 
 /// Kinematic state of one segment at one instant, lab frame.
 struct SegmentState {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< columns = segment axes in the lab
-  Vec3 com = Vec3::Zero();       ///< COM position (m)
-  Vec3 comAcc = Vec3::Zero();    ///< COM linear acceleration (m/s²)
-  Vec3 omega = Vec3::Zero();     ///< angular velocity (rad/s)
-  Vec3 alpha = Vec3::Zero();     ///< angular acceleration (rad/s²)
+  Vec3 com = Vec3::Zero();                          ///< COM position (m)
+  Vec3 comAcc = Vec3::Zero();                       ///< COM linear acceleration (m/s²)
+  Vec3 omega = Vec3::Zero();                        ///< angular velocity (rad/s)
+  Vec3 alpha = Vec3::Zero();                        ///< angular acceleration (rad/s²)
   Vec3 proximal = Vec3::Zero();  ///< proximal joint centre (m): ankle for the foot, ...
 };
 
@@ -122,8 +122,8 @@ std::array<PlanarLoad, 3> solvePlanarPaperI(const std::array<PlanarSegment, 3>& 
 /// and Iz are the values printed in Table 1 (kg·m², scaled by m L² when height or mass differ
 /// from 1.75 m / 75 kg).
 struct PaperISubject {
-  double height = 1.75;  ///< m
-  double mass = 75;      ///< kg
+  double height = 1.75;                   ///< m
+  double mass = 75;                       ///< kg
   std::array<double, 3> segmentMass{};    ///< kg, [foot, shank, thigh]
   std::array<double, 3> segmentLength{};  ///< m
   std::array<double, 3> comFraction{};    ///< COM distance from the proximal joint / length
@@ -151,19 +151,19 @@ double modelledCopFraction(double stanceFraction);
 
 /// Per-frame ground wrench on one foot (frames × 3 each); rows with zero force in swing.
 struct FootLoadTrack {
-  Track force;       ///< N
-  Track cop;         ///< m (meaningless where force is zero)
-  Track freeMoment;  ///< N·m
+  Track force;                                    ///< N
+  Track cop;                                      ///< m (meaningless where force is zero)
+  Track freeMoment;                               ///< N·m
   Eigen::Matrix<bool, Eigen::Dynamic, 1> loaded;  ///< frame has a plate (or modelled) load
 };
 
 /// Joint loads of one leg, frame by frame. Index [joint] with Joint::Hip/Knee/Ankle.
 struct LegLoads {
-  std::array<Track, kJointCount> force;          ///< N, lab frame
-  std::array<Track, kJointCount> moment;         ///< N·m, lab frame
-  std::array<Track, kJointCount> momentDistal;   ///< N·m, on the distal segment's axes
-  std::array<Track, kJointCount> momentProximal; ///< N·m, on the proximal segment's axes
-  std::array<Track, kJointCount> forceDistal;    ///< N, on the distal segment's axes
+  std::array<Track, kJointCount> force;           ///< N, lab frame
+  std::array<Track, kJointCount> moment;          ///< N·m, lab frame
+  std::array<Track, kJointCount> momentDistal;    ///< N·m, on the distal segment's axes
+  std::array<Track, kJointCount> momentProximal;  ///< N·m, on the proximal segment's axes
+  std::array<Track, kJointCount> forceDistal;     ///< N, on the distal segment's axes
 };
 
 /// Options of the leg dynamics.
@@ -217,8 +217,7 @@ struct CurveStats {
 /// Time-normalizes rows [t0, t1] of a per-frame track to kCycleSamples samples (linear
 /// interpolation on the trial clock); `startTime`, `rate` give the track's time base.
 /// Throws InputError if the interval leaves the track.
-CycleCurves normalizeTrack(const Track& track, double startTime, double rate, double t0,
-                           double t1);
+CycleCurves normalizeTrack(const Track& track, double startTime, double rate, double t0, double t1);
 
 /// Mean and SD of a set of equally sized curves.
 CurveStats curveStats(const std::vector<const CycleCurves*>& curves);

@@ -22,13 +22,13 @@ struct ErrorLocation {
 /// Bad input or impossible parameters. what() is a complete, human-readable message of the form
 /// `file:line 12: field 'Fy1': not a number ("abc")`.
 class InputError : public std::runtime_error {
-public:
+ public:
   InputError(ErrorLocation where, const std::string& problem);
   const ErrorLocation& where() const noexcept { return where_; }
   /// The problem without the location prefix.
   const std::string& problem() const noexcept { return problem_; }
 
-private:
+ private:
   ErrorLocation where_;
   std::string problem_;
 };

@@ -45,10 +45,10 @@ struct SegmentTrack {
 
 /// Inertial parameters of one segment, in its own segment frame.
 struct SegmentInertia {
-  double mass = 0;                           ///< kg
-  Vec3 com = Vec3::Zero();                   ///< centre of mass in segment coordinates (m)
+  double mass = 0;                                    ///< kg
+  Vec3 com = Vec3::Zero();                            ///< centre of mass in segment coordinates (m)
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the COM, segment axes (kg·m²)
-  double length = 0;                         ///< m, the length the table fractions refer to
+  double length = 0;  ///< m, the length the table fractions refer to
 };
 
 /// Body-segment parameter table used (METHOD.md section 5).
@@ -72,14 +72,14 @@ struct LegLandmarks {
 /// Kinematics of one trial (marker-driven) or one cycle (angle-driven).
 struct Kinematics {
   KinematicSource source = KinematicSource::MarkerDriven;
-  std::string description;   ///< what produced it ("markers of WBDS27walkO01C", "ang curves")
-  double rate = 0;           ///< Hz
-  double startTime = 0;      ///< s
+  std::string description;  ///< what produced it ("markers of WBDS27walkO01C", "ang curves")
+  double rate = 0;          ///< Hz
+  double startTime = 0;     ///< s
   int frameCount = 0;
   std::array<SegmentTrack, kSegmentCount> segments;
   std::array<LegLandmarks, 2> legs;  ///< indexed by Side
-  double pelvisWidth = 0;    ///< inter-ASIS distance (m)
-  double pelvisDepth = 0;    ///< mid-ASIS to mid-PSIS distance (m)
+  double pelvisWidth = 0;            ///< inter-ASIS distance (m)
+  double pelvisDepth = 0;            ///< mid-ASIS to mid-PSIS distance (m)
   /// Joint angles per side and joint: frames × 3 (flexion, adduction, internal rotation), rad,
   /// Z-X-Y Cardan of distal relative to proximal segment. Index [side][joint].
   std::array<std::array<Track, kJointCount>, 2> jointAngles;

@@ -32,7 +32,7 @@ struct PipelineOptions {
   EventOptions events;                ///< 20 N thresholds, Zeni off-plate events
   BspTable table = BspTable::DeLeva;  ///< body-segment parameter table
   DynamicsOptions dynamics;
-  std::string markerSet;              ///< built-in marker-set name; empty = best coverage
+  std::string markerSet;  ///< built-in marker-set name; empty = best coverage
   /// Angle-driven: stride time (s) when no raw trial gives it.
   double defaultCycleDuration = 1.1;
   /// Angle-driven: forward speed (m/s) of the modelled pelvis when unknown.
@@ -44,9 +44,9 @@ struct PipelineOptions {
 
 /// Dynamics of one leg over one subject's trial (or modelled cycle).
 struct LegResult {
-  FootLoadTrack foot;              ///< ground wrench on the foot, per frame
-  LegLoads loads;                  ///< per frame, SI
-  std::vector<Stride> strides;     ///< every stride found (used or not)
+  FootLoadTrack foot;                ///< ground wrench on the foot, per frame
+  LegLoads loads;                    ///< per frame, SI
+  std::vector<Stride> strides;       ///< every stride found (used or not)
   std::vector<StrideDynamics> used;  ///< strides that passed the checks, normalized
   /// Mean ± SD over `used`, per joint, for each moment frame: [frame][joint] (N·m/kg).
   std::array<std::array<CurveStats, kJointCount>, 3> moment;
@@ -60,15 +60,15 @@ struct LegResult {
 struct SubjectResult {
   SubjectInfo subject;
   KinematicSource source = KinematicSource::MarkerDriven;
-  std::string description;                     ///< files or curves used, assumptions
+  std::string description;  ///< files or curves used, assumptions
   std::shared_ptr<const Kinematics> kinematics;
   BodyModel body;
-  std::array<LegResult, 2> legs;               ///< [Side]
-  std::vector<std::string> warnings;           ///< skipped strides, filled gaps, mass check, ...
-  double plateMassEstimate = 0;                ///< kg, 0 when no clean stance
+  std::array<LegResult, 2> legs;      ///< [Side]
+  std::vector<std::string> warnings;  ///< skipped strides, filled gaps, mass check, ...
+  double plateMassEstimate = 0;       ///< kg, 0 when no clean stance
   /// Left-stride IC as a fraction of the right stride (measured or the default 0.5).
   double contralateralPhase = 0.5;
-  double cycleDuration = 0;                    ///< s, mean stride time
+  double cycleDuration = 0;  ///< s, mean stride time
   const LegResult& leg(Side s) const { return legs[static_cast<int>(s)]; }
 };
 
@@ -84,8 +84,8 @@ std::shared_ptr<const SubjectResult> runMarkerDriven(const Trial& raw, const Sub
 struct AngleDrivenInput {
   CurveTable ang;
   CurveTable knt;
-  double cycleDuration = 0;      ///< s; ≤ 0 → from `measured`, else options default
-  double leftPhase = -1;         ///< left IC as a fraction of the right stride; < 0 → measured/0.5
+  double cycleDuration = 0;  ///< s; ≤ 0 → from `measured`, else options default
+  double leftPhase = -1;     ///< left IC as a fraction of the right stride; < 0 → measured/0.5
   /// A marker-driven result of the same subject, if any: its segment lengths, stride time and
   /// contralateral phase are used (METHOD.md section 6b).
   std::shared_ptr<const SubjectResult> measured;

@@ -74,13 +74,13 @@ struct PopulationResult {
 /// subject fields and options. Design edits (cable, synergy) never touch these inputs, so their
 /// recomputation reuses every entry.
 class DynamicsCache {
-public:
+ public:
   std::shared_ptr<const SubjectResult> find(const std::string& key) const;
   void store(const std::string& key, std::shared_ptr<const SubjectResult> r);
   std::size_t size() const;
   void clear();
 
-private:
+ private:
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const SubjectResult>> entries_;
 };

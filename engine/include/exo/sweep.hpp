@@ -20,17 +20,17 @@ namespace exo {
 
 /// One swept coordinate: the fraction c of one point of one subsystem.
 struct SweepAxis {
-  int subsystem = 0;   ///< index in Design::subsystems
-  int point = -1;      ///< via index 0 … via.size()−1, or -1 (or via.size()) for the anchor
-  double from = 0;     ///< first c, in [0, 1]
-  double to = 1;       ///< last c, in [0, 1]
-  int steps = 50;      ///< grid values (≥ 2), evenly spaced from `from` to `to`
+  int subsystem = 0;  ///< index in Design::subsystems
+  int point = -1;     ///< via index 0 … via.size()−1, or -1 (or via.size()) for the anchor
+  double from = 0;    ///< first c, in [0, 1]
+  double to = 1;      ///< last c, in [0, 1]
+  int steps = 50;     ///< grid values (≥ 2), evenly spaced from `from` to `to`
 };
 
 struct SweepRequest {
-  Design design;        ///< the base design (validated)
+  Design design;  ///< the base design (validated)
   SweepAxis x, y;
-  int threads = 2;      ///< worker threads including the calling one (≥ 1)
+  int threads = 2;            ///< worker threads including the calling one (≥ 1)
   std::vector<int> subjects;  ///< population indices to use; empty = all
 };
 
@@ -48,9 +48,9 @@ struct SweepOutput {
 /// segment at some frame) hold NaN; `problems` says which and why.
 struct SweepResult {
   SweepAxis x, y;
-  Eigen::VectorXd xs, ys;   ///< grid values of c
+  Eigen::VectorXd xs, ys;  ///< grid values of c
   std::vector<SweepOutput> outputs;
-  int completed = 0;        ///< cells computed
+  int completed = 0;  ///< cells computed
   bool cancelled = false;
   std::vector<std::string> problems;
 };

@@ -21,8 +21,12 @@ using Vec3 = Eigen::Vector3d;
 using Track = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
 enum class Side { Right = 0, Left = 1 };
-inline const char* sideName(Side s) { return s == Side::Right ? "right" : "left"; }
-inline char sideLetter(Side s) { return s == Side::Right ? 'R' : 'L'; }
+inline const char* sideName(Side s) {
+  return s == Side::Right ? "right" : "left";
+}
+inline char sideLetter(Side s) {
+  return s == Side::Right ? 'R' : 'L';
+}
 
 enum class Sex { Female, Male, Unknown };
 
@@ -50,8 +54,8 @@ struct Marker {
 /// force and moment; their COP is whatever the file had (the plate centre for WBDS).
 struct ForcePlate {
   std::string name;
-  double rate = 0;      ///< Hz
-  double startTime = 0; ///< s, time of row 0 on the trial clock
+  double rate = 0;       ///< Hz
+  double startTime = 0;  ///< s, time of row 0 on the trial clock
   Track force;
   Track cop;
   Track freeMoment;
@@ -66,8 +70,8 @@ struct GaitEvent {
   enum class Kind { InitialContact, ToeOff };
   Kind kind = Kind::InitialContact;
   Side side = Side::Right;
-  double time = 0;          ///< s
-  std::string source;       ///< "plate 3", "Zeni 2008", "file", ...
+  double time = 0;     ///< s
+  std::string source;  ///< "plate 3", "Zeni 2008", "file", ...
 };
 
 /// Named curves on a common abscissa: OpenSim .mot/.sto coordinates, WBDS ang/knt per-cent
@@ -75,30 +79,30 @@ struct GaitEvent {
 struct CurveTable {
   std::string source;
   std::vector<std::string> columns;  ///< column labels, without the abscissa
-  Eigen::VectorXd abscissa;           ///< time in s or cycle in %
-  Eigen::MatrixXd values;             ///< rows × columns
+  Eigen::VectorXd abscissa;          ///< time in s or cycle in %
+  Eigen::MatrixXd values;            ///< rows × columns
   std::string abscissaName = "time";
-  bool inDegrees = false;             ///< angles stored in degrees (as in the file)
+  bool inDegrees = false;  ///< angles stored in degrees (as in the file)
   /// Index of a column, or -1.
   int column(const std::string& name) const;
 };
 
 /// Everything read from one trial (one or several files).
 struct Trial {
-  std::string name;                 ///< short name for display ("WBDS27walkO01C")
-  std::vector<std::string> files;   ///< every file that contributed
-  std::string format;               ///< "WBDS", "C3D", "TRC+MOT", "TRC+FORCES", "CSV", ...
+  std::string name;                ///< short name for display ("WBDS27walkO01C")
+  std::vector<std::string> files;  ///< every file that contributed
+  std::string format;              ///< "WBDS", "C3D", "TRC+MOT", "TRC+FORCES", "CSV", ...
 
-  double markerRate = 0;            ///< Hz
-  double startTime = 0;             ///< s, time of frame 0
+  double markerRate = 0;  ///< Hz
+  double startTime = 0;   ///< s, time of frame 0
   int frameCount = 0;
   std::vector<Marker> markers;
 
   std::vector<ForcePlate> plates;
-  std::vector<GaitEvent> events;    ///< events stated by the file, later completed by `events`
+  std::vector<GaitEvent> events;  ///< events stated by the file, later completed by `events`
   std::optional<SubjectInfo> subject;
-  std::vector<CurveTable> curves;   ///< extra curve tables (e.g. generalized coordinates)
-  std::vector<std::string> warnings;///< non-fatal findings (gaps filled, axes rotated, ...)
+  std::vector<CurveTable> curves;     ///< extra curve tables (e.g. generalized coordinates)
+  std::vector<std::string> warnings;  ///< non-fatal findings (gaps filled, axes rotated, ...)
 
   /// Time of frame i in s.
   double timeOf(int frame) const { return startTime + frame / markerRate; }

@@ -22,7 +22,8 @@ Eigen::MatrixXd stacked(const CableResult& r, CurveSet SubsystemResult::*curve) 
   for (const auto& s : r.subsystems) {
     if (!s) continue;
     const CycleCurves& c = ((*s).*curve).perSubject;
-    for (Eigen::Index j = 0; j < ns; ++j) q.block(j * kCycleSamples, k, kCycleSamples, 1) = c.col(j);
+    for (Eigen::Index j = 0; j < ns; ++j)
+      q.block(j * kCycleSamples, k, kCycleSamples, 1) = c.col(j);
     ++k;
   }
   return q;
@@ -32,7 +33,9 @@ Eigen::MatrixXd stacked(const CableResult& r, CurveSet SubsystemResult::*curve) 
 Eigen::MatrixXd extensionMatrix(const CableResult& r) {
   return stacked(r, &SubsystemResult::extensionPerHeight);
 }
-Eigen::MatrixXd tensionMatrix(const CableResult& r) { return stacked(r, &SubsystemResult::tension); }
+Eigen::MatrixXd tensionMatrix(const CableResult& r) {
+  return stacked(r, &SubsystemResult::tension);
+}
 
 CableEvaluator::CableEvaluator(std::shared_ptr<const CablePopulation> population)
     : population_(std::move(population)), ws_(makeCableWorkspace()) {
@@ -47,7 +50,9 @@ CableEvaluator::~CableEvaluator() = default;
 
 namespace {
 
-void initCurve(CurveSet& c, int n) { c.perSubject.resize(kCycleSamples, n); }
+void initCurve(CurveSet& c, int n) {
+  c.perSubject.resize(kCycleSamples, n);
+}
 
 void finishCurve(CurveSet& c) {
   using Col = Eigen::Array<double, kCycleSamples, 1>;
@@ -106,9 +111,9 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
   r->index = index;
   r->subsystem = c;
   r->pointCount = c.pointCount();
-  for (CurveSet* cs : {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension,
-                       &r->motorTorque, &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation,
-                       &r->motorPosition})
+  for (CurveSet* cs :
+       {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension, &r->motorTorque,
+        &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation, &r->motorPosition})
     initCurve(*cs, ns);
   for (auto& jm : r->momentArm)
     for (auto& a : jm) initCurve(a, ns);
@@ -166,8 +171,7 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
       for (int a = 0; a < 3 && fd.crosses[static_cast<std::size_t>(jj)]; ++a) {
         const PoseSamples& arm = fd.arm[3 * jj + a];
         double* ma = col(r->momentArm[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
-        double* cm =
-            col(r->cableMoment[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
+        double* cm = col(r->cableMoment[static_cast<std::size_t>(jj)][static_cast<std::size_t>(a)]);
         for (int i = 0; i < kCycleSamples; ++i) {
           ma[i] = arm[i];
           cm[i] = ten[i] * arm[i];
@@ -220,7 +224,8 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
     sum.push = runs([&](int i) { return (r->flags(i, s) & kFlagPush) != 0; });
     sum.overload = runs([&](int i) { return (r->flags(i, s) & kFlagOverload) != 0; });
     for (std::size_t k = 0; k < sum.idle.size(); ++k)
-      if (k == 0 || sum.idle[k].end - sum.idle[k].start > sum.longestIdle.end - sum.longestIdle.start)
+      if (k == 0 ||
+          sum.idle[k].end - sum.idle[k].start > sum.longestIdle.end - sum.longestIdle.start)
         sum.longestIdle = sum.idle[k];
     const int np = r->pointCount;
     for (int i = 0; i < kCycleSamples; ++i)
@@ -231,9 +236,9 @@ std::shared_ptr<const SubsystemResult> CableEvaluator::compute(const Design& d, 
             Vec3(fd.pos[3 * p][i], fd.pos[3 * p + 1][i], fd.pos[3 * p + 2][i]);
   }
 
-  for (CurveSet* cs : {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension,
-                       &r->motorTorque, &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation,
-                       &r->motorPosition})
+  for (CurveSet* cs :
+       {&r->length, &r->extension, &r->extensionPerHeight, &r->demand, &r->tension, &r->motorTorque,
+        &r->reelSpeed, &r->motorSpeed, &r->power, &r->elongation, &r->motorPosition})
     finishCurve(*cs);
   for (int jj = 0; jj < kJointCount; ++jj)
     for (int a = 0; a < 3; ++a) {

@@ -31,19 +31,18 @@ void writeCableCsv(const CableResult& r, std::ostream& out) {
   for (const auto& sp : r.subsystems) {
     if (!sp) continue;
     const SubsystemResult& s = *sp;
-    const CurveSet* curves[] = {&s.length,    &s.extension,  &s.extensionPerHeight,
-                                &s.demand,    &s.tension,    &s.motorTorque,
-                                &s.reelSpeed, &s.motorSpeed, &s.power,
-                                &s.elongation, &s.motorPosition};
+    const CurveSet* curves[] = {&s.length,  &s.extension,   &s.extensionPerHeight, &s.demand,
+                                &s.tension, &s.motorTorque, &s.reelSpeed,          &s.motorSpeed,
+                                &s.power,   &s.elongation,  &s.motorPosition};
     const int ns = static_cast<int>(r.subjectIds.size());
     for (int subj = -2; subj < ns; ++subj) {  // -2 mean, -1 sd, then subjects
       for (int i = 0; i < kCycleSamples; ++i) {
         auto value = [&](const CurveSet& c) {
           return subj == -2 ? c.mean[i] : subj == -1 ? c.sd[i] : c.perSubject(i, subj);
         };
-        out << (subj == -2 ? std::string("mean")
-                           : subj == -1 ? std::string("sd")
-                                        : r.subjectIds[static_cast<std::size_t>(subj)])
+        out << (subj == -2   ? std::string("mean")
+                : subj == -1 ? std::string("sd")
+                             : r.subjectIds[static_cast<std::size_t>(subj)])
             << ',' << s.subsystem.name << ',' << jointName(s.subsystem.joint) << ','
             << sideName(s.subsystem.side) << ',' << i;
         for (const CurveSet* c : curves) out << ',' << num(value(*c));
@@ -59,9 +58,8 @@ void writeCableCsv(const CableResult& r, std::ostream& out) {
 
 void writeCableSummary(const CableResult& r, std::ostream& out) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-8s %9s %7s %11s %14s %12s %9s\n", "subject",
-                "cable", "Tmax (N)", "at (%)", "τm (mN·m)", "idle (%)", "short (cm)",
-                "overload");
+  std::snprintf(line, sizeof line, "%-10s %-8s %9s %7s %11s %14s %12s %9s\n", "subject", "cable",
+                "Tmax (N)", "at (%)", "τm (mN·m)", "idle (%)", "short (cm)", "overload");
   out << line;
   for (const auto& sp : r.subsystems) {
     if (!sp) continue;

@@ -26,8 +26,12 @@ struct CableWorkspace {
   }
 };
 
-void CableWorkspaceDeleter::operator()(CableWorkspace* w) const { delete w; }
-CableWorkspacePtr makeCableWorkspace() { return CableWorkspacePtr(new CableWorkspace()); }
+void CableWorkspaceDeleter::operator()(CableWorkspace* w) const {
+  delete w;
+}
+CableWorkspacePtr makeCableWorkspace() {
+  return CableWorkspacePtr(new CableWorkspace());
+}
 
 namespace {
 
@@ -40,7 +44,9 @@ namespace {
   throw InputError(w, problem);
 }
 
-double lateralSign(Side s) { return s == Side::Right ? 1.0 : -1.0; }
+double lateralSign(Side s) {
+  return s == Side::Right ? 1.0 : -1.0;
+}
 
 }  // namespace
 
@@ -79,8 +85,9 @@ CableFrameData evaluateCable(const CableSubject& subject, const CableSubsystem& 
 
   // Local coordinates of every point for this subject.
   ws.local[0] = localExit(leg, c.side, subject.height, c.exit);
-  for (int k = 0; k < n - 2; ++k) ws.local[static_cast<std::size_t>(k) + 1] =
-      localPoint(leg, c.side, c.via[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < n - 2; ++k)
+    ws.local[static_cast<std::size_t>(k) + 1] =
+        localPoint(leg, c.side, c.via[static_cast<std::size_t>(k)]);
   ws.local[static_cast<std::size_t>(n) - 1] = localPoint(leg, c.side, c.anchor);
   for (int k = 0; k < n; ++k)
     if (!ws.local[static_cast<std::size_t>(k)].local.allFinite())
@@ -162,14 +169,13 @@ CableFrameData evaluateCable(const CableSubject& subject, const CableSubsystem& 
     if (c.smoothingCutoff == leg.smoothedCutoff) {
       bio = &leg.momentSmoothed[static_cast<std::size_t>(j)];
     } else {
-      ws.tension = lowPassCycle(leg.moment[static_cast<std::size_t>(j)],
-                                100.0 / subject.duration, c.smoothingCutoff);
+      ws.tension = lowPassCycle(leg.moment[static_cast<std::size_t>(j)], 100.0 / subject.duration,
+                                c.smoothingCutoff);
       bio = &ws.tension;
     }
   }
   const PoseSamples& mz = ws.arm[static_cast<std::size_t>(3 * j + 2)];
-  const bool allCycle = c.windows.size() == 1 && c.windows[0].start == 0 &&
-                        c.windows[0].end == 100;
+  const bool allCycle = c.windows.size() == 1 && c.windows[0].start == 0 && c.windows[0].end == 100;
   for (int i = 0; i < kCycleSamples; ++i) {
     bool inside = allCycle;
     for (std::size_t k = 0; !inside && k < c.windows.size(); ++k) {

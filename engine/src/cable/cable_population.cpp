@@ -33,7 +33,9 @@ double atPhase(const CycleCurves& c, int col, double psi) {
 
 }  // namespace
 
-bool cablePopulationAvailable() { return true; }
+bool cablePopulationAvailable() {
+  return true;
+}
 
 namespace {
 
@@ -71,8 +73,8 @@ CableSubject cableSubjectFromResult(const SubjectResult& r, double smoothingCuto
   in.kinematics = r.kinematics.get();
   in.stride = right.hasStrides() ? right.used.front().stride : right.strides.front();
   in.smoothingCutoff = smoothingCutoff;
-  const double phase = in.stride.contralateralContact >= 0 ? in.stride.contralateralContact
-                                                           : r.contralateralPhase;
+  const double phase =
+      in.stride.contralateralContact >= 0 ? in.stride.contralateralContact : r.contralateralPhase;
   in.otherContactTime = in.stride.start + phase * (in.stride.end - in.stride.start);
   const double mass = r.subject.mass;
   char buf[200];
@@ -141,7 +143,8 @@ std::shared_ptr<const CablePopulation> loadCablePopulation(const std::string& di
   for (std::size_t k = 0; k < res.subjects.size(); ++k) {
     const SubjectOutcome& o = res.subjects[k];
     if (!o.result) fail(dir, "subject " + o.subject.id, o.error);
-    const SubjectResult* ad = k < angles.subjects.size() ? angles.subjects[k].result.get() : nullptr;
+    const SubjectResult* ad =
+        k < angles.subjects.size() ? angles.subjects[k].result.get() : nullptr;
     out->subjects.push_back(cableSubjectFromResult(*o.result, smoothingCutoff, ad));
   }
   return out;
@@ -153,7 +156,9 @@ std::shared_ptr<const CablePopulation> loadCablePopulation(const std::string& di
 
 namespace exo {
 
-bool cablePopulationAvailable() { return false; }
+bool cablePopulationAvailable() {
+  return false;
+}
 
 std::shared_ptr<const CablePopulation> loadCablePopulation(const std::string& dir,
                                                            const std::vector<std::string>&,

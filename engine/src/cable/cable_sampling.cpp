@@ -181,8 +181,8 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
       const Eigen::VectorXd& m =
           in.moments[static_cast<std::size_t>(side)][static_cast<std::size_t>(j)];
       CycleSamples& out = leg.moment[static_cast<std::size_t>(j)];
-      const std::string field = std::string(sideName(side)) + " " +
-                                jointName(static_cast<Joint>(j)) + " moment";
+      const std::string field =
+          std::string(sideName(side)) + " " + jointName(static_cast<Joint>(j)) + " moment";
       const Eigen::VectorXd& mc =
           in.cycleMoments[static_cast<std::size_t>(side)][static_cast<std::size_t>(j)];
       if (mc.size() != 0) {
@@ -198,8 +198,7 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
         s.notes.push_back(field + " not given: zero");
         continue;
       } else {
-        if (m.size() != k.frameCount)
-          fail(id, field, -1, "one value per kinematic frame expected");
+        if (m.size() != k.frameCount) fail(id, field, -1, "one value per kinematic frame expected");
         for (int i = 0; i < kCycleSamples; ++i) {
           const FramePos p = locate(k, t0 + s.duration * i / (kCycleSamples - 1), id, "stride");
           const double v = (1 - p.a) * m[p.i0] + p.a * m[p.i1];
@@ -213,8 +212,8 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
     }
     leg.smoothedCutoff = in.smoothingCutoff;
     if (!in.momentSource[static_cast<std::size_t>(side)].empty())
-      s.notes.push_back(std::string(sideName(side)) + " moments: " +
-                        in.momentSource[static_cast<std::size_t>(side)]);
+      s.notes.push_back(std::string(sideName(side)) +
+                        " moments: " + in.momentSource[static_cast<std::size_t>(side)]);
   }
   return s;
 }

@@ -122,7 +122,8 @@ std::shared_ptr<const SweepResult> runSweep(const CablePopulation& population,
         }
         SweepOutput& o = res->outputs[k];
         for (int jj = 0; jj < kJointCount; ++jj)
-          o.flexionArm[static_cast<std::size_t>(jj)](iy, ix) = arm[static_cast<std::size_t>(jj)] / ns;
+          o.flexionArm[static_cast<std::size_t>(jj)](iy, ix) =
+              arm[static_cast<std::size_t>(jj)] / ns;
         o.peakTension(iy, ix) = peakT / ns;
         o.peakSideMoment(iy, ix) = peakSide / ns;
       }

@@ -14,7 +14,8 @@ std::vector<std::string> dataSearchPath(const std::string& executablePath) {
     // Relocatable install: <prefix>/bin/<exe> next to <prefix>/share/exosuit-workbench/data.
     const fs::path bin = fs::absolute(fs::path(executablePath), ec).parent_path();
     if (!ec)
-      out.push_back((bin / ".." / "share" / "exosuit-workbench" / "data").lexically_normal().string());
+      out.push_back(
+          (bin / ".." / "share" / "exosuit-workbench" / "data").lexically_normal().string());
   }
   out.emplace_back(std::string(EXO_INSTALL_DATADIR) + "/data");
   const fs::path cwd = fs::current_path(ec);

@@ -12,10 +12,14 @@ namespace exo {
 
 const char* pointSegmentName(PointSegment s) {
   switch (s) {
-    case PointSegment::Thigh: return "thigh";
-    case PointSegment::Shank: return "shank";
-    case PointSegment::Foot: return "foot";
-    case PointSegment::Heel: return "heel";
+    case PointSegment::Thigh:
+      return "thigh";
+    case PointSegment::Shank:
+      return "shank";
+    case PointSegment::Foot:
+      return "foot";
+    case PointSegment::Heel:
+      return "heel";
   }
   return "?";
 }
@@ -28,7 +32,9 @@ int Design::find(Joint j, Side s) const {
 
 namespace {
 
-CablePoint pt(PointSegment s, double c, double ap) { return CablePoint{s, c, ap, 0.0}; }
+CablePoint pt(PointSegment s, double c, double ap) {
+  return CablePoint{s, c, ap, 0.0};
+}
 
 CableSubsystem makeDefault(Joint j, Side s) {
   CableSubsystem c;
@@ -61,19 +67,24 @@ CableSubsystem makeDefault(Joint j, Side s) {
 }
 
 /// Proximal-to-distal level of a point's segment: thigh 1, shank 2, foot/heel 3.
-int level(PointSegment s) { return s == PointSegment::Heel ? 3 : static_cast<int>(s) + 1; }
+int level(PointSegment s) {
+  return s == PointSegment::Heel ? 3 : static_cast<int>(s) + 1;
+}
 /// Level of the distal segment of a joint: hip → thigh 1, knee → shank 2, ankle → foot 3.
 int jointLevel(Joint j) {
   switch (j) {
-    case Joint::Hip: return 1;
-    case Joint::Knee: return 2;
-    case Joint::Ankle: return 3;
+    case Joint::Hip:
+      return 1;
+    case Joint::Knee:
+      return 2;
+    case Joint::Ankle:
+      return 3;
   }
   return 1;
 }
 
 class Checker {
-public:
+ public:
   explicit Checker(const std::string& source) : source_(source) {}
   // Field names are prefix + key, concatenated only when a check fails.
   [[noreturn]] void fail(const std::string& prefix, const char* key,
@@ -108,7 +119,7 @@ public:
     return buf;
   }
 
-private:
+ private:
   const std::string& source_;
 };
 
@@ -144,8 +155,9 @@ void validateDesign(const Design& d, const std::string& sourceName) {
     if (j < 0 || j >= kJointCount) ck.fail(f, ".joint", "unknown joint");
     if (s < 0 || s > 1) ck.fail(f, ".leg", "unknown leg");
     if (!jointLegs.insert({j, s}).second)
-      ck.fail(f, ".joint", std::string("a second ") + sideName(c.side) + " " +
-                                jointName(c.joint) + " subsystem");
+      ck.fail(
+          f, ".joint",
+          std::string("a second ") + sideName(c.side) + " " + jointName(c.joint) + " subsystem");
     ck.nonNegative(f, ".exit.backpackLength", c.exit.backpackLength,
                    "backpack length must be ≥ 0 m");
     ck.range(f, ".exit.t1", c.exit.t1, 0.0, 1.0, "t1 must lie in [0, 1]");
@@ -165,11 +177,11 @@ void validateDesign(const Design& d, const std::string& sourceName) {
       const CablePoint& a = c.via[k];
       const CablePoint& b = k + 1 < c.via.size() ? c.via[k + 1] : c.anchor;
       const bool heelPair = a.segment == PointSegment::Heel && b.segment == PointSegment::Heel;
-      const bool same = a.segment == b.segment && a.ap == b.ap && a.ml == b.ml &&
-                        (heelPair || a.c == b.c);
+      const bool same =
+          a.segment == b.segment && a.ap == b.ap && a.ml == b.ml && (heelPair || a.c == b.c);
       if (same) {
-        const std::string fb = k + 1 < c.via.size() ? f + ".via[" + std::to_string(k + 1) + "]"
-                                                    : f + ".anchor";
+        const std::string fb =
+            k + 1 < c.via.size() ? f + ".via[" + std::to_string(k + 1) + "]" : f + ".anchor";
         ck.fail(fb, "zero-length cable segment: coincides with the previous point");
       }
     }

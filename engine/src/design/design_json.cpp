@@ -17,8 +17,12 @@ namespace {
 
 constexpr const char* kSchemaName = "exosuit-workbench/design";
 
-const char* jointKey(Joint j) { return jointName(j); }
-const char* sideKey(Side s) { return sideName(s); }
+const char* jointKey(Joint j) {
+  return jointName(j);
+}
+const char* sideKey(Side s) {
+  return sideName(s);
+}
 
 json pointToJson(const CablePoint& p) {
   return json{{"segment", pointSegmentName(p.segment)}, {"c", p.c}, {"ap", p.ap}, {"ml", p.ml}};
@@ -27,7 +31,7 @@ json pointToJson(const CablePoint& p) {
 /// Reads one JSON object strictly: every key must be known, types must match, errors name the
 /// dotted path of the field.
 class Reader {
-public:
+ public:
   Reader(const json& obj, std::string path, const std::string& source)
       : obj_(obj), path_(std::move(path)), source_(source) {
     if (!obj_.is_object()) fail(path_, "must be a JSON object");
@@ -95,7 +99,7 @@ public:
   const std::string& path() const { return path_; }
   const json& raw() const { return obj_; }
 
-private:
+ private:
   const json& obj_;
   std::string path_;
   const std::string& source_;
@@ -122,8 +126,8 @@ CableSubsystem readSubsystem(const json& j, const std::string& path, const std::
   r.only({"name", "joint", "leg", "enabled", "exit", "via", "anchor", "assistance", "windows",
           "smoothDemand", "smoothingCutoff", "actuator", "cableStiffness", "body"});
   CableSubsystem c;
-  r.choice("joint", c.joint,
-           {{"hip", Joint::Hip}, {"knee", Joint::Knee}, {"ankle", Joint::Ankle}}, true);
+  r.choice("joint", c.joint, {{"hip", Joint::Hip}, {"knee", Joint::Knee}, {"ankle", Joint::Ankle}},
+           true);
   r.choice("leg", c.side, {{"right", Side::Right}, {"left", Side::Left}}, true);
   c.name = std::string(jointName(c.joint)) + " " + sideLetter(c.side);
   r.string("name", c.name);
@@ -194,7 +198,8 @@ std::string toJson(const Design& d) {
     json via = json::array();
     for (const CablePoint& p : c.via) via.push_back(pointToJson(p));
     json windows = json::array();
-    for (const ActuationWindow& w : c.windows) windows.push_back({{"start", w.start}, {"end", w.end}});
+    for (const ActuationWindow& w : c.windows)
+      windows.push_back({{"start", w.start}, {"end", w.end}});
     subs.push_back(json{
         {"name", c.name},
         {"joint", jointKey(c.joint)},
@@ -243,13 +248,13 @@ Design designFromJson(std::string_view text, const std::string& sourceName) {
     std::string msg = e.what();
     // nlohmann prefixes "[json.exception.parse_error.101] parse error at line L, column C: "
     const auto colon = msg.find(": ");
-    throw InputError(w, "malformed JSON: " + (colon == std::string::npos ? msg : msg.substr(colon + 2)));
+    throw InputError(
+        w, "malformed JSON: " + (colon == std::string::npos ? msg : msg.substr(colon + 2)));
   }
   Reader r(doc, "", sourceName);
   // The version comes first: a document of another version is refused before anything else.
   const json* ver = r.get("schemaVersion", true);
-  if (!ver->is_number_integer())
-    r.fail("schemaVersion", "must be an integer");
+  if (!ver->is_number_integer()) r.fail("schemaVersion", "must be an integer");
   if (ver->get<long long>() != kDesignSchemaVersion)
     r.fail("schemaVersion", "unsupported design schema version " +
                                 std::to_string(ver->get<long long>()) + " (this build reads " +
@@ -261,10 +266,10 @@ Design designFromJson(std::string_view text, const std::string& sourceName) {
     r.fail("schema", "not a design document ('" + schema + "', expected '" + kSchemaName + "')");
   Design d;
   r.string("name", d.name);
-  r.choice("extensionReference", d.reference,
-           {{"own-contact", ExtensionReference::OwnContact},
-            {"common", ExtensionReference::Common}},
-           false);
+  r.choice(
+      "extensionReference", d.reference,
+      {{"own-contact", ExtensionReference::OwnContact}, {"common", ExtensionReference::Common}},
+      false);
   const json* subs = r.get("subsystems", true);
   if (!subs->is_array()) r.fail("subsystems", "must be an array");
   for (std::size_t i = 0; i < subs->size(); ++i)

@@ -55,7 +55,8 @@ SegmentMotion segmentMotion(const SegmentTrack& seg, const SegmentInertia& inert
     throw InputError({"kinematics", -1, -1, -1, "segment R"},
                      "rotation count " + std::to_string(seg.R.size()) +
                          " differs from origin count " + std::to_string(n));
-  if (!(rate > 0)) throw InputError({"kinematics", -1, -1, -1, "rate"}, "sampling rate must be > 0");
+  if (!(rate > 0))
+    throw InputError({"kinematics", -1, -1, -1, "rate"}, "sampling rate must be > 0");
   SegmentMotion m;
   m.com.resize(n, 3);
   for (Eigen::Index i = 0; i < n; ++i)
@@ -115,8 +116,8 @@ LegLoads computeLegLoads(const Kinematics& kin, const BodyModel& body, Side side
     const SegmentTrack& trk = kin.segment(ids[j]);
     if (trk.origin.rows() != n)
       throw InputError({where, -1, -1, -1, segmentName(ids[j])},
-                       "segment track has " + std::to_string(trk.origin.rows()) + " frames, expected " +
-                           std::to_string(n));
+                       "segment track has " + std::to_string(trk.origin.rows()) +
+                           " frames, expected " + std::to_string(n));
     motion[j] = segmentMotion(trk, in, kin.rate);
     if (!options.gyroscopic) motion[j].omega.setZero();  // α stays: it is differentiated above
   }
@@ -163,8 +164,7 @@ LegLoads computeLegLoads(const Kinematics& kin, const BodyModel& body, Side side
       out.moment[k].row(i) = loads[j].moment.transpose();
       out.momentDistal[k].row(i) = (Rd.transpose() * loads[j].moment).transpose();
       out.forceDistal[k].row(i) = (Rd.transpose() * loads[j].force).transpose();
-      const Eigen::Matrix3d& Rp =
-          j + 1 < kSeg ? state[j + 1].R : (havePelvis ? pelvis.R[i] : Rd);
+      const Eigen::Matrix3d& Rp = j + 1 < kSeg ? state[j + 1].R : (havePelvis ? pelvis.R[i] : Rd);
       out.momentProximal[k].row(i) = (Rp.transpose() * loads[j].moment).transpose();
     }
   }
@@ -174,9 +174,12 @@ LegLoads computeLegLoads(const Kinematics& kin, const BodyModel& body, Side side
 const CycleCurves& StrideDynamics::moment(Joint j, MomentFrame f) const {
   const int k = static_cast<int>(j);
   switch (f) {
-    case MomentFrame::Lab: return momentLab[k];
-    case MomentFrame::Proximal: return momentProximal[k];
-    case MomentFrame::Distal: break;
+    case MomentFrame::Lab:
+      return momentLab[k];
+    case MomentFrame::Proximal:
+      return momentProximal[k];
+    case MomentFrame::Distal:
+      break;
   }
   return momentDistal[k];
 }

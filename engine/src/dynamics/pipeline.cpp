@@ -27,13 +27,13 @@ std::string strideName(const Stride& s) {
 
 void checkSubject(const SubjectInfo& subject, const std::string& where) {
   if (!(subject.mass > 0) || !std::isfinite(subject.mass))
-    throw InputError({where, -1, -1, -1, "mass"},
-                     "subject '" + subject.id + "' has no valid body mass (" +
-                         std::to_string(subject.mass) + " kg)");
+    throw InputError({where, -1, -1, -1, "mass"}, "subject '" + subject.id +
+                                                      "' has no valid body mass (" +
+                                                      std::to_string(subject.mass) + " kg)");
   if (!(subject.height > 0) || !std::isfinite(subject.height))
-    throw InputError({where, -1, -1, -1, "height"},
-                     "subject '" + subject.id + "' has no valid height (" +
-                         std::to_string(subject.height) + " m)");
+    throw InputError({where, -1, -1, -1, "height"}, "subject '" + subject.id +
+                                                        "' has no valid height (" +
+                                                        std::to_string(subject.height) + " m)");
 }
 
 /// Combines the plates loading one foot at one instant into one wrench with its COP on the
@@ -71,7 +71,8 @@ StrideDynamics normalizeStride(const Stride& stride, const LegLoads& loads,
   StrideDynamics sd;
   sd.stride = stride;
   for (int k = 0; k < kJointCount; ++k) {
-    sd.momentDistal[k] = toCycle(normalizeCycle(loads.momentDistal[k], rate, startTime, stride)) / mass;
+    sd.momentDistal[k] =
+        toCycle(normalizeCycle(loads.momentDistal[k], rate, startTime, stride)) / mass;
     sd.momentLab[k] = toCycle(normalizeCycle(loads.moment[k], rate, startTime, stride)) / mass;
     sd.momentProximal[k] =
         toCycle(normalizeCycle(loads.momentProximal[k], rate, startTime, stride)) / mass;
@@ -106,7 +107,8 @@ void summarize(LegResult& leg) {
   for (int f = 0; f < 3; ++f)
     for (int k = 0; k < kJointCount; ++k) {
       std::vector<const CycleCurves*> c;
-      for (const auto& s : leg.used) c.push_back(&s.moment(static_cast<Joint>(k), static_cast<MomentFrame>(f)));
+      for (const auto& s : leg.used)
+        c.push_back(&s.moment(static_cast<Joint>(k), static_cast<MomentFrame>(f)));
       leg.moment[f][k] = curveStats(c);
     }
 }
@@ -166,14 +168,18 @@ Trial cropMarkers(const Trial& t, int a, int b) {
   c.startTime = t.startTime + a / t.markerRate;
   for (Marker& m : c.markers) {
     m.xyz = Track(m.xyz.middleRows(a, c.frameCount));
-    if (m.residual.size() == t.frameCount) m.residual = Eigen::VectorXd(m.residual.segment(a, c.frameCount));
+    if (m.residual.size() == t.frameCount)
+      m.residual = Eigen::VectorXd(m.residual.segment(a, c.frameCount));
   }
   // plates: the rows inside the kept marker time span
   const double t0 = c.startTime, t1 = c.startTime + (c.frameCount - 1) / t.markerRate;
   for (ForcePlate& p : c.plates) {
     if (!(p.rate > 0) || p.force.rows() == 0) continue;
-    const Eigen::Index r0 = std::max<Eigen::Index>(0, static_cast<Eigen::Index>(std::ceil((t0 - p.startTime) * p.rate - 1e-9)));
-    const Eigen::Index r1 = std::min<Eigen::Index>(p.force.rows() - 1, static_cast<Eigen::Index>(std::floor((t1 - p.startTime) * p.rate + 1e-9)));
+    const Eigen::Index r0 = std::max<Eigen::Index>(
+        0, static_cast<Eigen::Index>(std::ceil((t0 - p.startTime) * p.rate - 1e-9)));
+    const Eigen::Index r1 = std::min<Eigen::Index>(
+        p.force.rows() - 1,
+        static_cast<Eigen::Index>(std::floor((t1 - p.startTime) * p.rate + 1e-9)));
     const Eigen::Index rows = std::max<Eigen::Index>(0, r1 - r0 + 1);
     p.force = Track(p.force.middleRows(r0, rows));
     p.cop = Track(p.cop.middleRows(r0, rows));
@@ -230,8 +236,9 @@ std::shared_ptr<const SubjectResult> runMarkerDriven(const Trial& raw, const Sub
     std::string list;
     for (const auto& g : gaps) list += (list.empty() ? "" : "; ") + g;
     res->warnings.push_back("marker gaps too long to fill (" + list + "): only frames " +
-                            std::to_string(f0) + "–" + std::to_string(f1) + fmt(" (%.3f–%.3f s) are used",
-                            trial.startTime, trial.startTime + (trial.frameCount - 1) / trial.markerRate));
+                            std::to_string(f0) + "–" + std::to_string(f1) +
+                            fmt(" (%.3f–%.3f s) are used", trial.startTime,
+                                trial.startTime + (trial.frameCount - 1) / trial.markerRate));
   }
   Trial filtered = filterTrial(trial, opt.signal);
   for (const auto& w : filtered.warnings)
@@ -302,7 +309,8 @@ std::shared_ptr<const SubjectResult> runMarkerDriven(const Trial& raw, const Sub
       res->warnings.push_back(std::string(sideName(side)) + " leg: no complete stride (IC to IC)");
     for (const Stride& st : leg.strides) {
       strideTimes.push_back(st.end - st.start);
-      if (side == Side::Right && st.contralateralContact > 0) contraPhases.push_back(st.contralateralContact);
+      if (side == Side::Right && st.contralateralContact > 0)
+        contraPhases.push_back(st.contralateralContact);
       if (!st.stanceOnPlate) {
         std::string why = "stance not fully on a force plate";
         for (const auto& c : contacts)
@@ -349,8 +357,9 @@ std::shared_ptr<const SubjectResult> runMarkerDriven(const Trial& raw, const Sub
     const double ratio = res->plateMassEstimate / subject.mass;
     if (std::abs(ratio - 1) > opt.massTolerance)
       res->warnings.push_back(
-          "subject mass " + fmt("%.2f kg disagrees with the plates (%.1f kg from 2·∫Fy dt / gT over", subject.mass,
-                                res->plateMassEstimate) +
+          "subject mass " +
+          fmt("%.2f kg disagrees with the plates (%.1f kg from 2·∫Fy dt / gT over", subject.mass,
+              res->plateMassEstimate) +
           " clean stances): moments are normalized by the listed mass");
   }
   if (!strideTimes.empty()) {
@@ -377,7 +386,8 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
   res->source = KinematicSource::AngleDriven;
   const SubjectResult* meas = in.measured.get();
   double T = in.cycleDuration;
-  if (!(T > 0)) T = meas && meas->cycleDuration > 0 ? meas->cycleDuration : opt.defaultCycleDuration;
+  if (!(T > 0))
+    T = meas && meas->cycleDuration > 0 ? meas->cycleDuration : opt.defaultCycleDuration;
   double phase = in.leftPhase;
   std::string phaseSource = "given";
   if (phase < 0) {
@@ -387,7 +397,8 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
   }
   res->cycleDuration = T;
   res->contralateralPhase = phase;
-  res->description = "angle-driven: " + where + fmt(", stride time %.3f s, left IC at %.1f %%", T, 100 * phase) +
+  res->description = "angle-driven: " + where +
+                     fmt(", stride time %.3f s, left IC at %.1f %%", T, 100 * phase) +
                      " of the right stride (" + phaseSource + ")";
 
   // One cycle of angles, then three repeated cycles (periodic gait).
@@ -427,9 +438,10 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
   po.footOnFloor = false;  // the pelvis trajectory is replaced below
   auto kin = std::make_shared<Kinematics>(poseFromAngles(as, lengths, po));
   for (const auto& nte : kin->notes) res->warnings.push_back(nte);
-  res->warnings.push_back("angle-driven: pelvis trajectory modelled (constant forward speed plus "
-                          "the body COM motion integrated from the ground reaction); COP "
-                          "modelled heel → toe on the mean stance-foot height; no free moment");
+  res->warnings.push_back(
+      "angle-driven: pelvis trajectory modelled (constant forward speed plus "
+      "the body COM motion integrated from the ground reaction); COP "
+      "modelled heel → toe on the mean stance-foot height; no free moment");
   res->body = buildBodyModel(subject, lengths, opt.table);
   const int n = kin->frameCount;
 
@@ -457,7 +469,8 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
       if (c < 0) c += N;
       const int c0 = static_cast<int>(c);
       const double w = c - c0;
-      for (int a = 0; a < 3; ++a) foot.force(i, a) = ((1 - w) * g[a](c0) + w * g[a](c0 + 1)) * subject.mass;
+      for (int a = 0; a < 3; ++a)
+        foot.force(i, a) = ((1 - w) * g[a](c0) + w * g[a](c0 + 1)) * subject.mass;
       // WBDS GRFZ: positive medial on the right foot and lateral on the left (their own
       // convention); the lab Z (right) component is the opposite on the right foot.
       if (side == Side::Right) foot.force(i, 2) = -foot.force(i, 2);
@@ -472,14 +485,17 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
   {
     Track acc(n, 3);
     for (int i = 0; i < n; ++i)
-      acc.row(i) = (feet[0].force.row(i) + feet[1].force.row(i)) / subject.mass + kGravity.transpose();
+      acc.row(i) =
+          (feet[0].force.row(i) + feet[1].force.row(i)) / subject.mass + kGravity.transpose();
     const Eigen::RowVector3d mean = acc.topRows(3 * N).colwise().mean();
     Track vel(n, 3), pos(n, 3);
     vel.row(0).setZero();
-    for (int i = 1; i < n; ++i) vel.row(i) = vel.row(i - 1) + (acc.row(i - 1) + acc.row(i) - 2 * mean) / (2 * as.rate);
+    for (int i = 1; i < n; ++i)
+      vel.row(i) = vel.row(i - 1) + (acc.row(i - 1) + acc.row(i) - 2 * mean) / (2 * as.rate);
     const Eigen::RowVector3d vmean = vel.topRows(3 * N).colwise().mean();
     pos.row(0).setZero();
-    for (int i = 1; i < n; ++i) pos.row(i) = pos.row(i - 1) + (vel.row(i - 1) + vel.row(i) - 2 * vmean) / (2 * as.rate);
+    for (int i = 1; i < n; ++i)
+      pos.row(i) = pos.row(i - 1) + (vel.row(i - 1) + vel.row(i) - 2 * vmean) / (2 * as.rate);
     const Eigen::RowVector3d pmean = pos.topRows(3 * N).colwise().mean();
     Track& pel = kin->segments[static_cast<int>(SegmentId::Pelvis)].origin;
     const Eigen::RowVector3d base = pel.topRows(3 * N).colwise().mean();
@@ -555,7 +571,8 @@ std::shared_ptr<const SubjectResult> runAngleDriven(const AngleDrivenInput& in,
       }
     leg.strides.push_back(st);
     try {
-      leg.used.push_back(normalizeStride(st, leg.loads, leg.foot, kin->rate, kin->startTime, subject.mass));
+      leg.used.push_back(
+          normalizeStride(st, leg.loads, leg.foot, kin->rate, kin->startTime, subject.mass));
     } catch (const InputError& e) {
       res->warnings.push_back(strideName(st) + ": " + e.what() + " — skipped");
     }

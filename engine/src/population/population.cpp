@@ -38,9 +38,12 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        out.back() += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        out.back() += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -117,11 +120,11 @@ std::string optionsKey(const PipelineOptions& o) {
   std::ostringstream k;
   k.precision(17);
   k << o.signal.markers.order << '/' << o.signal.markers.cutoff << '/' << o.signal.markers.padding
-    << '|' << o.signal.plates.order << '/' << o.signal.plates.cutoff << '/' << o.signal.plates.padding
-    << '|' << o.signal.maxGap << '/' << o.signal.copThreshold << '/' << o.signal.resamplePlates << '|'
-    << o.events.forceThreshold << '/' << o.events.maxDip << '/' << o.events.minContact << '/'
-    << o.events.abruptDropForce << '/' << o.events.partialFraction << '|'
-    << static_cast<int>(o.table) << '|' << o.dynamics.gyroscopic << '|' << o.markerSet << '|'
+    << '|' << o.signal.plates.order << '/' << o.signal.plates.cutoff << '/'
+    << o.signal.plates.padding << '|' << o.signal.maxGap << '/' << o.signal.copThreshold << '/'
+    << o.signal.resamplePlates << '|' << o.events.forceThreshold << '/' << o.events.maxDip << '/'
+    << o.events.minContact << '/' << o.events.abruptDropForce << '/' << o.events.partialFraction
+    << '|' << static_cast<int>(o.table) << '|' << o.dynamics.gyroscopic << '|' << o.markerSet << '|'
     << o.defaultCycleDuration << '/' << o.defaultSpeed << '/' << o.massTolerance;
   return k.str();
 }
@@ -163,8 +166,10 @@ Population loadPopulation(const std::string& folder) {
       if (rt != fc.reference.end())
         for (const auto& f : split(rt->second, '+')) {
           const std::string p = abs(f);
-          if (lower(p).find("ang") != std::string::npos) ps.angFile = p;
-          else ps.kntFile = p;
+          if (lower(p).find("ang") != std::string::npos)
+            ps.angFile = p;
+          else
+            ps.kntFile = p;
         }
     } else {
       // WBDS naming pattern.
@@ -173,8 +178,10 @@ Population loadPopulation(const std::string& folder) {
       if (fs::is_regular_file(mkr))
         ps.trials.push_back(fs::is_regular_file(grf) ? std::vector<std::string>{mkr, grf}
                                                      : std::vector<std::string>{mkr});
-      if (fs::is_regular_file(abs(stem + "walkOCang.txt"))) ps.angFile = abs(stem + "walkOCang.txt");
-      if (fs::is_regular_file(abs(stem + "walkOCknt.txt"))) ps.kntFile = abs(stem + "walkOCknt.txt");
+      if (fs::is_regular_file(abs(stem + "walkOCang.txt")))
+        ps.angFile = abs(stem + "walkOCang.txt");
+      if (fs::is_regular_file(abs(stem + "walkOCknt.txt")))
+        ps.kntFile = abs(stem + "walkOCknt.txt");
     }
     for (const auto& trial : ps.trials)
       for (const auto& f : trial)
