@@ -4,32 +4,27 @@
 //   exosuit export [--design FILE] [--population DIR] [--subjects 27,28,...] --nstar N --out DIR
 //                  [--height M] [--C C] [--max-radius MM] [--min-radius MM]
 //                  [--cable-diameter MM] [--bore MM] [--catalogue FILE] [--segments N]
+//                  [--threads N]
 //
-// Pipeline: every WBDS trial `WBDSnnwalkO01Cmkr.txt` (+ its grf) of the population folder
-// (default: the data search order's wbds folder) → filterTrial → marker set → kinematics →
-// the first right stride of the events stage → CableSubject → CableEvaluator (the design, or
-// the default design of METHOD.md section 8) → six cable extensions Δl/H → PCA → pulleys (eq 6,
-// cascade eq 4) → manufacturable geometry → gear check against the catalogue.
+// Pipeline: the population folder (default: the data search order's wbds folder; layout of
+// exo/population.hpp) → computePopulation (kinematics and inverse dynamics, --threads workers)
+// → synergyPopulation (one right stride per subject) → CableEvaluator (the design, or the
+// default design of METHOD.md section 8) → six cable extensions Δl/H and tensions → PCA →
+// pulleys (eq 6, cascade eq 4) → manufacturable geometry → gear check against the catalogue.
 // Writes into --out: spec.json, spec.csv, pulleys.csv (geometry), pulley_table.csv (the
 // synergy stage's table), motor_profile.csv, and pulley_<joint>_<leg>_m<k>.stl / .gltf (+ .bin)
 // for every manufacturable pulley.
-// Tensions: this command computes kinematics only (no inverse dynamics of its own), so the
-// torque demand is unknown; the gear check then reports speeds only and says so.
 #include "commands.hpp"
 
-#include "exo/body.hpp"
 #include "exo/cable.hpp"
 #include "exo/catalogue.hpp"
 #include "exo/data_paths.hpp"
 #include "exo/design.hpp"
 #include "exo/error.hpp"
-#include "exo/events.hpp"
-#include "exo/io.hpp"
-#include "exo/markerset.hpp"
 #include "exo/mesh_io.hpp"
 #include "exo/pulley.hpp"
+#include "exo/population.hpp"
 #include "exo/pulley_train.hpp"
-#include "exo/signal.hpp"
 #include "exo/spec_sheet.hpp"
 #include "exo/synergy.hpp"
 
@@ -38,7 +33,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -51,7 +45,7 @@ void help(std::ostream& os) {
   os << "usage: exosuit export [--design FILE] [--population DIR] [--subjects 27,28,...]\n"
         "                      --nstar N --out DIR [--height M] [--C C] [--max-radius MM]\n"
         "                      [--min-radius MM] [--cable-diameter MM] [--bore MM]\n"
-        "                      [--catalogue FILE] [--segments N]\n"
+        "                      [--catalogue FILE] [--segments N] [--threads N]\n"
         "Writes spec.json, spec.csv, pulleys.csv, pulley_table.csv, motor_profile.csv and\n"
         "pulley_<joint>_<leg>_m<k>.stl/.gltf into DIR (docs/export.md).\n";
 }
@@ -60,49 +54,6 @@ std::string exePath() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string() : p.string();
-}
-
-/// One subject's cached cable inputs from its WBDS trial.
-CableSubject loadSubject(const fs::path& mkr, const std::vector<SubjectInfo>& table,
-                         const std::string& id, std::vector<std::string>& notes) {
-  fs::path grf = mkr;
-  grf.replace_filename(std::regex_replace(mkr.filename().string(), std::regex("mkr"), "grf"));
-  std::vector<std::string> files{mkr.string()};
-  if (fs::exists(grf)) files.push_back(grf.string());
-  const Trial raw = loadTrial(files);
-  const Trial trial = filterTrial(raw);
-  SubjectInfo subj;
-  bool found = false;
-  for (const auto& s : table)
-    if (s.id == id) subj = s, found = true;
-  if (!found) throw InputError({mkr.string(), -1, -1, -1, "Subject"}, "not in subjects.csv");
-  const MarkerSet& set = chooseMarkerSet(trial);
-  const Kinematics k = computeKinematics(trial, set, subj, BodyOptions{});
-  Feet feet;
-  for (int s = 0; s < 2; ++s) {
-    feet[s].heel = k.legs[s].heel;
-    feet[s].toe = k.legs[s].toe;
-  }
-  const ResolvedMarkers rm = resolveMarkers(trial, set);
-  const Track pelvis =
-      rm.find("RPSI") && rm.find("LPSI")
-          ? Track(0.5 * (rm.find("RPSI")->xyz + rm.find("LPSI")->xyz))
-          : (rm.find("SACR") ? rm.find("SACR")->xyz : k.segment(SegmentId::Pelvis).origin);
-  std::vector<std::string> warnings;
-  const auto contacts = detectContacts(raw, feet, {}, &warnings);
-  const auto zeni = zeniEvents(feet, pelvis, trial.markerRate, trial.startTime);
-  const EventSet es = combineEvents(contacts, zeni);
-  const auto strides = findStrides(es.events, contacts, Side::Right);
-  if (strides.empty())
-    throw InputError({mkr.string(), -1, -1, -1, ""}, "no complete right stride");
-  CableSubjectInput in;
-  in.subject = subj;
-  in.kinematics = &k;
-  in.stride = strides.front();
-  CableSubject cs = sampleCableSubject(in);
-  notes.push_back(id + ": right stride " + std::to_string(in.stride.start) + "–" +
-                  std::to_string(in.stride.end) + " s");
-  return cs;
 }
 
 double number(const Args& a, std::size_t& i, const std::string& opt) {
@@ -119,6 +70,7 @@ int run(const Args& a) {
   std::optional<std::string> designFile, populationDir, outDir, catalogueFile;
   std::set<std::string> only;
   int nstar = 0;
+  int threads = 0;
   PulleyOptions po;
   PulleyGeometryOptions go;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -156,6 +108,8 @@ int run(const Args& a) {
       go.boreDiameter = number(a, i, o) * 1e-3;
     } else if (o == "--catalogue") {
       catalogueFile = text();
+    } else if (o == "--threads") {
+      threads = static_cast<int>(number(a, i, o));
     } else if (o == "--segments") {
       go.segments = static_cast<int>(number(a, i, o));
     } else {
@@ -180,41 +134,29 @@ int run(const Args& a) {
   const Design design = designFile ? loadDesign(*designFile) : defaultDesign();
   const Catalogue catalogue = catalogueFile ? loadCatalogue(*catalogueFile) : defaultCatalogue(exe);
 
-  // Population: every WBDS walking trial of the folder (or the --subjects ones).
-  const fs::path dir(*populationDir);
-  const fs::path subjectsCsv = dir / "subjects.csv";
-  if (!fs::exists(subjectsCsv))
-    throw InputError({subjectsCsv.string(), -1, -1, -1, ""}, "subjects.csv missing");
-  const auto table = readSubjectsCsv(subjectsCsv.string());
-  std::vector<std::pair<std::string, fs::path>> trials;
-  const std::regex pat("^WBDS(\\d+)walkO01Cmkr\\.txt$");
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::smatch m;
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, pat) && (only.empty() || only.count(m[1].str())))
-      trials.emplace_back(m[1].str(), e.path());
+  // Population: the folder's subjects (or the --subjects ones), kinematics and inverse
+  // dynamics of the population stage, one right stride per subject (synergyPopulation).
+  Population folder = loadPopulation(*populationDir);
+  if (!only.empty()) {
+    std::vector<PopulationSubject> keep;
+    for (auto& s : folder.subjects)
+      if (only.count(s.info.id)) keep.push_back(std::move(s));
+    folder.subjects = std::move(keep);
+    if (folder.subjects.empty())
+      throw InputError({*populationDir, -1, -1, -1, "--subjects"}, "no such subject");
   }
-  std::sort(trials.begin(), trials.end());
-  if (trials.empty())
-    throw InputError({dir.string(), -1, -1, -1, ""}, "no WBDS walking trial found");
-  auto pop = std::make_shared<CablePopulation>();
-  std::vector<std::string> notes;
-  for (const auto& [id, mkr] : trials) {
-    try {
-      pop->subjects.push_back(loadSubject(mkr, table, id, notes));
-    } catch (const InputError& e) {
-      std::cerr << "exosuit export: subject " << id << " skipped: " << e.what() << "\n";
-    }
-  }
-  if (pop->subjects.size() < 2)
-    throw InputError({dir.string(), -1, -1, -1, ""}, "fewer than two usable subjects");
+  PopulationOptions popt;
+  popt.threads = threads;
+  const PopulationResult computed = computePopulation(folder, popt);
+  for (const auto& o : computed.subjects)
+    if (!o.error.empty())
+      std::cerr << "exosuit export: subject " << o.subject.id << " skipped: " << o.error << "\n";
+  const SynergyPopulation pop = synergyPopulation(computed);
+  for (const auto& n : pop.notes) std::cerr << "exosuit export: note: " << n << "\n";
 
-  CableEvaluator evaluator(pop);
+  CableEvaluator evaluator(pop.cables);
   const auto cables = evaluator.evaluate(design);
-  SynergyInput input = cableSynergyInput(*cables, pop.get());
-  // No inverse dynamics here: the tensions are zero placeholders of the cable stage, so drop
-  // them rather than report a torque demand of zero.
-  input.tension.resize(0, 0);
+  const SynergyInput input = cableSynergyInput(*cables, pop.cables.get());
   SynergyOptions so;
   so.nstar = nstar;
   const SynergyResult synergy = analyzeSynergies(input, so);
@@ -232,7 +174,7 @@ int run(const Args& a) {
   src.gears = &gears;
   src.catalogue = &catalogue;
   src.designName = designFile ? *designFile : design.name;
-  src.population = dir.string();
+  src.population = *populationDir;
   src.generator = std::string("exosuit export ") + EXO_VERSION;
   writeFileAtomically((out / "spec.json").string(), specSheetJson(src));
   writeFileAtomically((out / "spec.csv").string(), specSheetCsv(src));
@@ -256,7 +198,7 @@ int run(const Args& a) {
     ++meshes;
   }
 
-  std::cout << "export: " << pop->subjects.size() << " subjects, n* = " << nstar << ", C = "
+  std::cout << "export: " << pop.cables->subjects.size() << " subjects, n* = " << nstar << ", C = "
             << pd.C << ", cumulative VAF(n*) = " << 100 * synergy.pooled.cumulativeVaf[nstar - 1]
             << " %\n";
   for (const Pulley& p : pd.pulleys)
