@@ -22,12 +22,13 @@
 #include "exo/design.hpp"
 #include "exo/error.hpp"
 #include "exo/mesh_io.hpp"
-#include "exo/pulley.hpp"
 #include "exo/population.hpp"
+#include "exo/pulley.hpp"
 #include "exo/pulley_train.hpp"
 #include "exo/spec_sheet.hpp"
 #include "exo/synergy.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -35,7 +36,6 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace exo::cli {
 namespace {
@@ -186,8 +186,7 @@ int run(const Args& a) {
         gears.motors[0].candidates[static_cast<std::size_t>(gears.motors[0].suggested)];
     ml.gearRatio = c.ratio;
     ml.efficiency = c.efficiency;
-    ml.continuousTorque =
-        catalogue.motors[static_cast<std::size_t>(c.motor)].continuousTorque;
+    ml.continuousTorque = catalogue.motors[static_cast<std::size_t>(c.motor)].continuousTorque;
   }
   writeMotorProfileCsv((out / "motor_profile.csv").string(), pd, ml);
   int meshes = 0;
@@ -198,9 +197,9 @@ int run(const Args& a) {
     ++meshes;
   }
 
-  std::cout << "export: " << pop.cables->subjects.size() << " subjects, n* = " << nstar << ", C = "
-            << pd.C << ", cumulative VAF(n*) = " << 100 * synergy.pooled.cumulativeVaf[nstar - 1]
-            << " %\n";
+  std::cout << "export: " << pop.cables->subjects.size() << " subjects, n* = " << nstar
+            << ", C = " << pd.C
+            << ", cumulative VAF(n*) = " << 100 * synergy.pooled.cumulativeVaf[nstar - 1] << " %\n";
   for (const Pulley& p : pd.pulleys)
     std::cout << "  " << pulleyFileStem(p) << ": r = " << p.radius * 1e3 << " mm, travel "
               << p.travel * 1e3 << " mm, turns " << p.turns << "\n";
@@ -220,8 +219,8 @@ int run(const Args& a) {
   return 0;
 }
 
-const bool registered =
-    registerCommand({"export", "pulley train spec sheet, motor profile and pulley meshes", &run, 60});
+const bool registered = registerCommand(
+    {"export", "pulley train spec sheet, motor profile and pulley meshes", &run, 60});
 
 }  // namespace
 }  // namespace exo::cli

@@ -10,20 +10,20 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 namespace fs = std::filesystem;
 using exo::testing::exportInput;
 
 fs::path tempDir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("exo_export_" + tag + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("exo_export_" + tag + "_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -321,8 +321,8 @@ TEST(SpecSheet, RadiiInJsonAndCsvEqualTheEngines) {
     const auto geo = readCsv(exo::pulleyGeometryCsv(pl.train));
     ASSERT_EQ(geo.size(), pl.train.pulleys.size() + 1);
     for (std::size_t i = 0; i < pl.train.pulleys.size(); ++i)
-      EXPECT_NEAR(std::strtod(geo[i + 1][7].c_str(), nullptr), pl.train.pulleys[i].outerRadius * 1e3,
-                  1e-12);
+      EXPECT_NEAR(std::strtod(geo[i + 1][7].c_str(), nullptr),
+                  pl.train.pulleys[i].outerRadius * 1e3, 1e-12);
   }
 }
 
@@ -359,9 +359,8 @@ Eigen::MatrixXd readProfileAngles(const fs::path& file, int nstar) {
   Eigen::MatrixXd theta(static_cast<Eigen::Index>(rows.size() - 1), nstar);
   for (std::size_t r = 1; r < rows.size(); ++r)
     for (int k = 0; k < nstar; ++k)
-      theta(static_cast<Eigen::Index>(r - 1), k) =
-          std::strtod(rows[r][static_cast<std::size_t>(cols[static_cast<std::size_t>(k)])].c_str(),
-                      nullptr);
+      theta(static_cast<Eigen::Index>(r - 1), k) = std::strtod(
+          rows[r][static_cast<std::size_t>(cols[static_cast<std::size_t>(k)])].c_str(), nullptr);
   return theta;
 }
 
@@ -380,7 +379,8 @@ TEST(MotorProfile, FedBackThroughTheCascadeReproducesTheCableTravel) {
     // Travel of each joint over the cycle (range) reproduced to 1 µm.
     for (int j = 0; j < 6; ++j) {
       const double a = dl.col(j).maxCoeff() - dl.col(j).minCoeff();
-      const double b = pl.design.delivered.col(j).maxCoeff() - pl.design.delivered.col(j).minCoeff();
+      const double b =
+          pl.design.delivered.col(j).maxCoeff() - pl.design.delivered.col(j).minCoeff();
       EXPECT_NEAR(a, b, 1e-6);
     }
     if (nstar == 6) {  // all components: the wearer's mean target curve itself

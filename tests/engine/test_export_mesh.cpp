@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 namespace {
 namespace fs = std::filesystem;
@@ -46,9 +46,9 @@ void expectDimensions(const exo::TriangleMesh& m, const exo::PulleyGeometry& g, 
   EXPECT_NEAR(r.rmax * toMm, ro, tol) << what;
   EXPECT_NEAR(r.rmin * toMm, rb, tol) << what;  // the bore: innermost vertices
   // The hole is really there: no vertex inside the bore radius, and the axis is empty.
-  std::printf("%s: outer %.4f / %.4f mm, width %.4f / %.4f mm, bore %.4f / %.4f mm\n",
-              what.c_str(), (r.hi.x() - r.lo.x()) * toMm / 2, ro, (r.hi.z() - r.lo.z()) * toMm, w,
-              r.rmin * toMm, rb);
+  std::printf("%s: outer %.4f / %.4f mm, width %.4f / %.4f mm, bore %.4f / %.4f mm\n", what.c_str(),
+              (r.hi.x() - r.lo.x()) * toMm / 2, ro, (r.hi.z() - r.lo.z()) * toMm, w, r.rmin * toMm,
+              rb);
 }
 
 TEST(PulleyMesh, StlAndGltfReadBackWithTheSpecifiedDimensions) {

@@ -13,11 +13,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace {
 namespace fs = std::filesystem;
@@ -39,7 +39,8 @@ TEST(ExportWbds, SpecRadiiProfileAndGearCheck) {
   ASSERT_EQ(in.subjectCount(), 10);
   ASSERT_GT(in.tension.size(), 0);
   const exo::Catalogue cat = exo::catalogueFromJson(exo::builtinCatalogueJson(), "built-in");
-  const fs::path dir = fs::temp_directory_path() / ("exo_export_wbds_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("exo_export_wbds_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (int nstar : {1, 2, 6}) {
     const auto syn = exo::analyzeSynergies(in, {.nstar = nstar});
@@ -75,24 +76,26 @@ TEST(ExportWbds, SpecRadiiProfileAndGearCheck) {
     EXPECT_LT(err, 1e-6);  // m
     double travelErr = 0;
     for (int jn = 0; jn < 6; ++jn)
-      travelErr = std::max(travelErr, std::abs((dl.col(jn).maxCoeff() - dl.col(jn).minCoeff()) -
-                                               (d.delivered.col(jn).maxCoeff() -
-                                                d.delivered.col(jn).minCoeff())));
+      travelErr = std::max(
+          travelErr, std::abs((dl.col(jn).maxCoeff() - dl.col(jn).minCoeff()) -
+                              (d.delivered.col(jn).maxCoeff() - d.delivered.col(jn).minCoeff())));
     EXPECT_LT(travelErr, 1e-6);
     if (nstar == 6) {
       EXPECT_LT((dl - d.target).cwiseAbs().maxCoeff(), 1e-6);
     }
-    std::printf("n* = %d: C = %.4f, VAF %.2f %%, profile→cascade max err %.2e m, travel err %.2e m\n",
-                nstar, d.C, 100 * syn.pooled.cumulativeVaf[nstar - 1], err, travelErr);
+    std::printf(
+        "n* = %d: C = %.4f, VAF %.2f %%, profile→cascade max err %.2e m, travel err %.2e m\n",
+        nstar, d.C, 100 * syn.pooled.cumulativeVaf[nstar - 1], err, travelErr);
     for (const auto& mc : gears.motors) {
       std::printf("  motor %d: output torque peak %.3f / RMS %.3f N·m, speed peak %.2f rad/s\n",
                   mc.demand.motor + 1, mc.demand.peakOutputTorque, mc.demand.rmsOutputTorque,
                   mc.demand.peakOutputSpeed);
       for (const auto& c : mc.candidates)
-        std::printf("    1:%g: motor torque RMS %.1f / peak %.1f mN·m, speed peak %.0f rad/s, "
-                    "utilisation %.2f%s\n",
-                    c.ratio, 1e3 * c.rmsMotorTorque, 1e3 * c.peakMotorTorque, c.peakMotorSpeed,
-                    c.utilisation, c.passes ? " (passes)" : "");
+        std::printf(
+            "    1:%g: motor torque RMS %.1f / peak %.1f mN·m, speed peak %.0f rad/s, "
+            "utilisation %.2f%s\n",
+            c.ratio, 1e3 * c.rmsMotorTorque, 1e3 * c.peakMotorTorque, c.peakMotorSpeed,
+            c.utilisation, c.passes ? " (passes)" : "");
     }
     if (gears.cable)
       std::printf("  cable peak tension %.1f N (%s), safe working load %.1f N\n",

@@ -50,8 +50,8 @@ struct GearheadSpec {
 
 struct CableSpec {
   std::string id, name;
-  double diameter = 0;          ///< m, > 0
-  double safeWorkingLoad = 0;   ///< N (the catalogue's kg × 9.80665)
+  double diameter = 0;         ///< m, > 0
+  double safeWorkingLoad = 0;  ///< N (the catalogue's kg × 9.80665)
 };
 
 struct Catalogue {
@@ -80,9 +80,9 @@ struct MotorDemand {
   int motor = 0;
   double peakOutputTorque = 0;  ///< N·m at the pulley shaft (gearhead output)
   double rmsOutputTorque = 0;
-  double peakOutputSpeed = 0;   ///< rad/s at the pulley shaft
+  double peakOutputSpeed = 0;  ///< rad/s at the pulley shaft
   double rmsOutputSpeed = 0;
-  double peakPower = 0;         ///< W, max |τ ω|
+  double peakPower = 0;  ///< W, max |τ ω|
 };
 
 /// One gearhead × motor pair applied to a motor's demand.
@@ -91,7 +91,7 @@ struct GearCandidate {
   double ratio = 0, efficiency = 0;
   double peakMotorTorque = 0, rmsMotorTorque = 0;  ///< N·m at the motor shaft
   double peakMotorSpeed = 0, rmsMotorSpeed = 0;    ///< rad/s at the motor shaft
-  double utilisation = 0;  ///< largest demand / limit ratio (≤ 1 passes)
+  double utilisation = 0;                          ///< largest demand / limit ratio (≤ 1 passes)
   bool passes = false;
   std::vector<std::string> failures;  ///< which limits are exceeded
 };
@@ -104,16 +104,16 @@ struct MotorGearCheck {
 
 /// Safe working load check of the joint cables (peak tension T_j over subjects and cycle).
 struct CableCheck {
-  int cable = -1;            ///< catalogue index (the one matching the design's diameter, else 0)
-  double peakTension = 0;    ///< N, max over DOFs, subjects and samples
+  int cable = -1;          ///< catalogue index (the one matching the design's diameter, else 0)
+  double peakTension = 0;  ///< N, max over DOFs, subjects and samples
   std::string peakDof;
-  double safeWorkingLoad = 0;///< N
+  double safeWorkingLoad = 0;  ///< N
   bool passes = true;
 };
 
 struct GearCheck {
-  bool hasTorque = false;             ///< false: no tensions in the input, torque demand unknown
-  std::vector<MotorGearCheck> motors; ///< one per motor of the design
+  bool hasTorque = false;              ///< false: no tensions in the input, torque demand unknown
+  std::vector<MotorGearCheck> motors;  ///< one per motor of the design
   std::optional<CableCheck> cable;
   std::vector<std::string> warnings;
 };

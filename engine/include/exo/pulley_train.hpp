@@ -31,16 +31,16 @@ namespace exo {
 
 /// What a manufacturer needs besides the radii.
 struct PulleyGeometryOptions {
-  double cableDiameter = 0.0015;  ///< m, d (Paper III: 1.5 mm stainless steel)
-  double pitchFactor = 1.1;       ///< pitch between turns / d, ≥ 1
-  double grooveDepthFactor = 1.5; ///< groove depth / d, > 0.5 (the cable must sit below the rim)
-  double flankAngle = 15;         ///< degrees, [0, 45)
-  double flangeThickness = 0.0015;///< m, > 0
-  double boreDiameter = 0.006;    ///< m, > 0 (motor/gearhead output shaft)
-  double minWall = 0.001;         ///< m, smallest drum wall around the bore
-  double extraTurns = 1;          ///< dead turns kept on the drum, ≥ 0
-  double spacer = 0.001;          ///< m, axial gap between neighbouring pulleys on a shaft
-  int segments = 96;              ///< facets of the revolution, multiple of 4, ≥ 8
+  double cableDiameter = 0.0015;    ///< m, d (Paper III: 1.5 mm stainless steel)
+  double pitchFactor = 1.1;         ///< pitch between turns / d, ≥ 1
+  double grooveDepthFactor = 1.5;   ///< groove depth / d, > 0.5 (the cable must sit below the rim)
+  double flankAngle = 15;           ///< degrees, [0, 45)
+  double flangeThickness = 0.0015;  ///< m, > 0
+  double boreDiameter = 0.006;      ///< m, > 0 (motor/gearhead output shaft)
+  double minWall = 0.001;           ///< m, smallest drum wall around the bore
+  double extraTurns = 1;            ///< dead turns kept on the drum, ≥ 0
+  double spacer = 0.001;            ///< m, axial gap between neighbouring pulleys on a shaft
+  int segments = 96;                ///< facets of the revolution, multiple of 4, ≥ 8
 };
 
 /// One manufacturable pulley.
@@ -75,7 +75,7 @@ struct PulleyTrain {
   /// Same order as PulleyDesign::pulleys; zero radii and radii too small for the bore are
   /// skipped with a warning.
   std::vector<PulleyGeometry> pulleys;
-  std::vector<ShaftLayout> shafts;      ///< one per motor
+  std::vector<ShaftLayout> shafts;  ///< one per motor
   std::vector<std::string> warnings;
 };
 
@@ -90,7 +90,7 @@ std::string pulleyFileStem(const Pulley& p);
 
 /// Indexed triangle mesh, counter-clockwise triangles seen from outside (outward normals).
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;   ///< m
+  std::vector<Eigen::Vector3d> vertices;  ///< m
   std::vector<std::array<int, 3>> triangles;
 };
 

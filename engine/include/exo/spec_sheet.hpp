@@ -25,9 +25,9 @@ struct SpecSheetSources {
   const PulleyTrain* train = nullptr;
   const GearCheck* gears = nullptr;
   const Catalogue* catalogue = nullptr;
-  std::string designName;      ///< e.g. "default"
-  std::string population;      ///< e.g. the population folder
-  std::string generator;       ///< e.g. "exosuit export 0.1.0"
+  std::string designName;  ///< e.g. "default"
+  std::string population;  ///< e.g. the population folder
+  std::string generator;   ///< e.g. "exosuit export 0.1.0"
 };
 
 /// Throws InputError when a required source is missing.

@@ -4,11 +4,11 @@
 #include "exo/error.hpp"
 #include "exo/pulley.hpp"
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 
 #include <memory>
 #include <string>
@@ -80,8 +80,9 @@ void writeStl(const std::string& path, const TriangleMesh& mesh, const std::stri
   const auto scene = makeScene(mesh, name, scale);
   Assimp::Exporter ex;
   const aiExportDataBlob* blob = ex.ExportToBlob(scene.get(), "stlb");
-  if (!blob) throw InputError({path, -1, -1, -1, ""}, std::string("STL export failed: ") +
-                                                          ex.GetErrorString());
+  if (!blob)
+    throw InputError({path, -1, -1, -1, ""},
+                     std::string("STL export failed: ") + ex.GetErrorString());
   writeFileAtomically(path, std::string(static_cast<const char*>(blob->data), blob->size));
 }
 
@@ -95,8 +96,7 @@ void writeGltf(const std::string& path, const TriangleMesh& mesh, const std::str
 
 TriangleMesh readMesh(const std::string& path) {
   Assimp::Importer im;
-  const aiScene* s =
-      im.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  const aiScene* s = im.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!s || !s->mRootNode)
     throw InputError({path, -1, -1, -1, ""},
                      std::string("cannot read the mesh: ") + im.GetErrorString());

@@ -142,7 +142,9 @@ Catalogue loadCatalogue(const std::string& path) {
   return catalogueFromJson(ss.str(), path);
 }
 
-std::string_view builtinCatalogueJson() { return detail::embeddedCatalogueJson(); }
+std::string_view builtinCatalogueJson() {
+  return detail::embeddedCatalogueJson();
+}
 
 std::vector<std::string> catalogueSearchPath(const std::string& executablePath) {
   std::vector<std::string> out;
@@ -152,8 +154,7 @@ std::vector<std::string> catalogueSearchPath(const std::string& executablePath) 
   if (!executablePath.empty()) {
     const fs::path bin = fs::absolute(fs::path(executablePath), ec).parent_path();
     if (!ec)
-      out.push_back(
-          (bin / ".." / "share" / "exosuit-workbench" / rel).lexically_normal().string());
+      out.push_back((bin / ".." / "share" / "exosuit-workbench" / rel).lexically_normal().string());
   }
   out.push_back((fs::path(EXO_INSTALL_DATADIR) / rel).string());
   const fs::path cwd = fs::current_path(ec);

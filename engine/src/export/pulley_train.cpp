@@ -95,8 +95,9 @@ PulleyTrain pulleyTrain(const PulleyDesign& design, const PulleyGeometryOptions&
       continue;
     }
     if (std::abs(p.radius) - o.cableDiameter / 2 - o.boreDiameter / 2 < o.minWall) {
-      t.warnings.push_back(pulleyFileStem(p) + ": radius " + std::to_string(std::abs(p.radius) * 1e3) +
-                           " mm too small for the " + std::to_string(o.boreDiameter * 1e3) +
+      t.warnings.push_back(pulleyFileStem(p) + ": radius " +
+                           std::to_string(std::abs(p.radius) * 1e3) + " mm too small for the " +
+                           std::to_string(o.boreDiameter * 1e3) +
                            " mm bore, no pulley made (use a smaller bore or a larger C)");
       continue;
     }

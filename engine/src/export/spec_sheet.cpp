@@ -39,11 +39,11 @@ std::string csvField(const std::string& s) {
 }
 
 void check(const SpecSheetSources& s) {
-  const char* missing = !s.input      ? "input"
-                        : !s.synergy  ? "synergy"
-                        : !s.design   ? "design"
-                        : !s.train    ? "train"
-                        : !s.gears    ? "gears"
+  const char* missing = !s.input       ? "input"
+                        : !s.synergy   ? "synergy"
+                        : !s.design    ? "design"
+                        : !s.train     ? "train"
+                        : !s.gears     ? "gears"
                         : !s.catalogue ? "catalogue"
                                        : nullptr;
   if (missing) throw InputError({"spec sheet", -1, -1, -1, missing}, "source missing");
@@ -87,8 +87,8 @@ std::vector<Row> rows(const SpecSheetSources& s) {
   std::vector<Row> r;
   auto add = [&](std::string sec, std::string item, std::string field, std::string value,
                  std::string unit) {
-    r.push_back({std::move(sec), std::move(item), std::move(field), std::move(value),
-                 std::move(unit)});
+    r.push_back(
+        {std::move(sec), std::move(item), std::move(field), std::move(value), std::move(unit)});
   };
   add("design", "", "name", s.designName, "");
   add("design", "", "population", s.population, "");
@@ -327,12 +327,12 @@ std::string pulleyGeometryCsv(const PulleyTrain& train) {
         "stored_cable_mm,width_mm,flange_thickness_mm,bore_radius_mm,axial_position_mm\n";
   auto mm = [](double v) { return num(v * 1e3); };
   for (const PulleyGeometry& g : train.pulleys)
-    os << g.name << ',' << jointText(g.joint, "") << ',' << legText(g.side) << ','
-       << g.motor + 1 << ',' << g.direction << ',' << mm(g.pitchRadius) << ','
-       << mm(g.rootRadius) << ',' << mm(g.outerRadius) << ',' << mm(g.grooveDepth) << ','
-       << mm(g.grooveWidthBottom) << ',' << mm(g.grooveWidthTop) << ',' << mm(g.pitch) << ','
-       << g.storedTurns << ',' << mm(g.storedCable) << ',' << mm(g.width) << ','
-       << mm(g.flangeThickness) << ',' << mm(g.boreRadius) << ',' << mm(g.axialPosition) << '\n';
+    os << g.name << ',' << jointText(g.joint, "") << ',' << legText(g.side) << ',' << g.motor + 1
+       << ',' << g.direction << ',' << mm(g.pitchRadius) << ',' << mm(g.rootRadius) << ','
+       << mm(g.outerRadius) << ',' << mm(g.grooveDepth) << ',' << mm(g.grooveWidthBottom) << ','
+       << mm(g.grooveWidthTop) << ',' << mm(g.pitch) << ',' << g.storedTurns << ','
+       << mm(g.storedCable) << ',' << mm(g.width) << ',' << mm(g.flangeThickness) << ','
+       << mm(g.boreRadius) << ',' << mm(g.axialPosition) << '\n';
   return os.str();
 }
 
