@@ -12,7 +12,9 @@ namespace {
 
 const std::string kBase = std::string(EXO_SHARED_DATA) + "/wbds/WBDS34walkO01C";
 
-exo::Trial parse() { return exo::readWbdsTrial(kBase + "mkr.txt", kBase + "grf.txt"); }
+exo::Trial parse() {
+  return exo::readWbdsTrial(kBase + "mkr.txt", kBase + "grf.txt");
+}
 
 struct Landmarks {
   exo::Feet feet;

@@ -101,7 +101,8 @@ TEST(Contacts, DipsMergedBlipsRejectedCutsAndPartialsFlagged) {
   const auto cs = exo::detectContacts(s.trial, s.feet, {}, &warn);
   ASSERT_EQ(cs.size(), 4u);
   ASSERT_EQ(warn.size(), 1u);
-  EXPECT_EQ(warn[0].rfind("plate 4: rejected a 1-sample blip (peak 63 N) at samples 31", 0), 0u) << warn[0];
+  EXPECT_EQ(warn[0].rfind("plate 4: rejected a 1-sample blip (peak 63 N) at samples 31", 0), 0u)
+      << warn[0];
   // sorted by start: d (0.0), a (0.3), b (1.0), c (1.2)
   EXPECT_EQ(cs[0].plateName, "plate 2");
   EXPECT_FALSE(cs[0].cleanStart);
@@ -124,9 +125,9 @@ TEST(Contacts, DipsMergedBlipsRejectedCutsAndPartialsFlagged) {
 TEST(Contacts, TwoFeetOnOnePlateAreFlagged) {
   Scene s = scene();
   exo::ForcePlate p = emptyPlate("plate 4", 0.5, 2);
-  addStance(p, 0.3, 0.9, 700, 0.2, -0.15);   // right foot
+  addStance(p, 0.3, 0.9, 700, 0.2, -0.15);  // right foot
   exo::ForcePlate q = emptyPlate("tmp", 0.5, 2);
-  addStance(q, 0.7, 1.3, 700, 0.8, -0.35);   // then the left foot on the same plate
+  addStance(q, 0.7, 1.3, 700, 0.8, -0.35);  // then the left foot on the same plate
   for (int i = 0; i < p.force.rows(); ++i) {
     const double f1 = p.force(i, 1), f2 = q.force(i, 1);
     if (f1 + f2 > 0) p.cop.row(i) = (f1 * p.cop.row(i) + f2 * q.cop.row(i)) / (f1 + f2);
@@ -150,8 +151,8 @@ TEST(Contacts, FootTracksMustMatchTheTrial) {
 
 namespace {
 /// Walking at 1.2 m/s; heel − pelvis = 0.3 cos(2π (t − icR)/T) for the right foot (maxima at
-/// icR + kT), the left half a period later; toe − pelvis = 0.1 − 0.3 cos(2π(t − toR)/T)... minima at
-/// toR + kT.
+/// icR + kT), the left half a period later; toe − pelvis = 0.1 − 0.3 cos(2π(t − toR)/T)... minima
+/// at toR + kT.
 struct Walk {
   exo::Feet feet;
   exo::Track pelvis;
@@ -187,7 +188,8 @@ TEST(Zeni, FindsHeelMaximaAndToeMinimaToSubFrame) {
   int ic[2] = {0, 0}, to[2] = {0, 0};
   for (const auto& e : ev) {
     const int s = static_cast<int>(e.side);
-    const double base = (e.kind == exo::GaitEvent::Kind::InitialContact ? w.icR : w.toR) + s * w.T / 2;
+    const double base =
+        (e.kind == exo::GaitEvent::Kind::InitialContact ? w.icR : w.toR) + s * w.T / 2;
     const double k = std::round((e.time - base) / w.T);
     EXPECT_NEAR(e.time, base + k * w.T, 2e-4) << "parabolic refinement";
     EXPECT_EQ(e.source, "Zeni 2008");
@@ -257,11 +259,13 @@ TEST(Strides, FromEventsWithPlatesAndContralateralContact) {
   c.side = exo::Side::Right;
   c.start = 0.2;
   c.end = 0.86;
-  const std::vector<exo::GaitEvent> ev = {
-      {K::InitialContact, exo::Side::Right, 0.2, "plate 4"}, {K::ToeOff, exo::Side::Left, 0.33, "x"},
-      {K::InitialContact, exo::Side::Left, 0.75, "x"},       {K::ToeOff, exo::Side::Right, 0.86, "plate 4"},
-      {K::InitialContact, exo::Side::Right, 1.3, "x"},       {K::ToeOff, exo::Side::Right, 1.95, "x"},
-      {K::InitialContact, exo::Side::Right, 2.4, "x"}};
+  const std::vector<exo::GaitEvent> ev = {{K::InitialContact, exo::Side::Right, 0.2, "plate 4"},
+                                          {K::ToeOff, exo::Side::Left, 0.33, "x"},
+                                          {K::InitialContact, exo::Side::Left, 0.75, "x"},
+                                          {K::ToeOff, exo::Side::Right, 0.86, "plate 4"},
+                                          {K::InitialContact, exo::Side::Right, 1.3, "x"},
+                                          {K::ToeOff, exo::Side::Right, 1.95, "x"},
+                                          {K::InitialContact, exo::Side::Right, 2.4, "x"}};
   const auto r = exo::findStrides(ev, {c}, exo::Side::Right);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_DOUBLE_EQ(r[0].start, 0.2);

@@ -123,7 +123,9 @@ TEST(EventsWbds, FeetAlternateAlongTheWalkway) {
     }
     // Contacts on neighbouring plates of the walkway are made by opposite feet.
     for (std::size_t k = 1; k < p.contacts.size(); ++k) {
-      const auto pos = [&](int q) { return std::find(order.begin(), order.end(), q) - order.begin(); };
+      const auto pos = [&](int q) {
+        return std::find(order.begin(), order.end(), q) - order.begin();
+      };
       if (pos(p.contacts[k].plate + 1) == pos(p.contacts[k - 1].plate + 1) + 1) {
         EXPECT_NE(p.contacts[k].side, p.contacts[k - 1].side) << "WBDS" << s << " contact " << k;
       }
@@ -182,18 +184,30 @@ TEST(EventsWbds, AnomaliesAreFlagged) {
     EXPECT_EQ(c->firstSample + 1, 39);
     EXPECT_TRUE(c->cleanEnd) << c->note;
     bool warned = false;
-    for (const auto& w : p.warnings) warned |= w.find("plate 4: rejected a 1-sample blip (peak 63 N)") == 0;
+    for (const auto& w : p.warnings)
+      warned |= w.find("plate 4: rejected a 1-sample blip (peak 63 N)") == 0;
     EXPECT_TRUE(warned);
   }
   // Partial contacts (MANIFEST): 28 plate 2, 35 plate 3.
   EXPECT_FALSE(onPlate(processed(28), 2)->clean);
   EXPECT_FALSE(onPlate(processed(35), 3)->clean);
   // Clean stances the MANIFEST lists as clean.
-  for (auto [s, q] : std::vector<std::pair<int, int>>{{27, 1}, {27, 4}, {29, 2}, {34, 1}, {34, 2},
-                                                      {34, 4}, {41, 2}, {41, 3}, {41, 4}, {42, 1},
-                                                      {42, 2}, {42, 3}, {37, 4}, {27, 4}})
-    EXPECT_TRUE(onPlate(processed(s), q)->clean) << "WBDS" << s << " plate " << q << ": "
-                                                  << onPlate(processed(s), q)->note;
+  for (auto [s, q] : std::vector<std::pair<int, int>>{{27, 1},
+                                                      {27, 4},
+                                                      {29, 2},
+                                                      {34, 1},
+                                                      {34, 2},
+                                                      {34, 4},
+                                                      {41, 2},
+                                                      {41, 3},
+                                                      {41, 4},
+                                                      {42, 1},
+                                                      {42, 2},
+                                                      {42, 3},
+                                                      {37, 4},
+                                                      {27, 4}})
+    EXPECT_TRUE(onPlate(processed(s), q)->clean)
+        << "WBDS" << s << " plate " << q << ": " << onPlate(processed(s), q)->note;
 }
 
 TEST(EventsWbds, ZeniInitialContactsAgreeWithPlates) {
@@ -206,8 +220,9 @@ TEST(EventsWbds, ZeniInitialContactsAgreeWithPlates) {
     int n = 0, tn = 0;
     for (const auto& m : p.events.matches) {
       std::printf("    WBDS%d %s %s plate %d: plate %.3f s, Zeni %.3f s, diff %+.1f ms\n", s,
-                  exo::sideName(m.side), m.kind == exo::GaitEvent::Kind::InitialContact ? "IC" : "TO",
-                  m.plate + 1, m.plateTime, m.zeniTime, 1e3 * m.difference());
+                  exo::sideName(m.side),
+                  m.kind == exo::GaitEvent::Kind::InitialContact ? "IC" : "TO", m.plate + 1,
+                  m.plateTime, m.zeniTime, 1e3 * m.difference());
       if (m.kind == exo::GaitEvent::Kind::InitialContact) {
         sum += m.difference();
         mx = std::max(mx, std::abs(m.difference()));
@@ -299,8 +314,8 @@ TEST(EventsWbds, NormalizedStrideOfHeelHeight) {
   const Processed& p = processed(34);
   ASSERT_FALSE(p.strides[0].empty());
   const exo::Stride& st = p.strides[0].front();
-  const exo::Track c = exo::normalizeCycle(p.feet[0].heel, p.filtered.markerRate,
-                                           p.filtered.startTime, st);
+  const exo::Track c =
+      exo::normalizeCycle(p.feet[0].heel, p.filtered.markerRate, p.filtered.startTime, st);
   ASSERT_EQ(c.rows(), 101);
   // IC at both ends: the heel is low (within 4 cm of its stance minimum) at 0 % and 100 %.
   const double low = c.col(1).minCoeff();

@@ -58,15 +58,16 @@ TEST(Derivative, SinusoidErrorIsSecondOrder) {
     return (exo::derivative(x, fs) - dx).cwiseAbs().maxCoeff();
   };
   const double e1 = maxErr(100), e2 = maxErr(200), e3 = maxErr(400);
-  std::printf("sinusoid derivative max error: %.3e (100 Hz) %.3e (200 Hz) %.3e (400 Hz)\n", e1,
-              e2, e3);
+  std::printf("sinusoid derivative max error: %.3e (100 Hz) %.3e (200 Hz) %.3e (400 Hz)\n", e1, e2,
+              e3);
   EXPECT_NEAR(e1 / e2, 4.0, 0.5);
   EXPECT_NEAR(e2 / e3, 4.0, 0.5);
 }
 
 TEST(Derivative, TooShortThrows) {
   EXPECT_THROW(exo::derivative(Eigen::VectorXd(Eigen::VectorXd::Zero(1)), 100.0), exo::InputError);
-  EXPECT_THROW(exo::secondDerivative(Eigen::VectorXd(Eigen::VectorXd::Zero(3)), 100.0), exo::InputError);
+  EXPECT_THROW(exo::secondDerivative(Eigen::VectorXd(Eigen::VectorXd::Zero(3)), 100.0),
+               exo::InputError);
   EXPECT_THROW(exo::derivative(Eigen::VectorXd(Eigen::VectorXd::Zero(5)), 0.0), exo::InputError);
   Eigen::VectorXd two(2);
   two << 1.0, 3.0;
@@ -110,7 +111,8 @@ TEST(AngularVelocity, MatchesRdotRtForVaryingRotationToSecondOrder) {
       const double ph = 0.5 * t * t, phd = t;
       const Eigen::Matrix3d Rz = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       R.push_back(Rz * Eigen::AngleAxisd(ph, Eigen::Vector3d::UnitX()).toRotationMatrix());
-      ref.row(i) = (thd * Eigen::Vector3d::UnitZ() + phd * Rz * Eigen::Vector3d::UnitX()).transpose();
+      ref.row(i) =
+          (thd * Eigen::Vector3d::UnitZ() + phd * Rz * Eigen::Vector3d::UnitX()).transpose();
     }
     return (exo::angularVelocity(R, fs) - ref).cwiseAbs().maxCoeff();
   };

@@ -19,7 +19,8 @@ exo::Track walkingMarker(int n, double fs) {
   for (int i = 0; i < n; ++i) {
     const double s = i / fs, w = 2 * kPi * 0.9;
     t.row(i) << 1.2 * s + 0.08 * std::sin(w * s) + 0.02 * std::sin(2 * w * s + 0.3),
-        0.45 + 0.015 * std::sin(2 * w * s) + 0.005 * std::sin(3 * w * s), 0.12 + 0.01 * std::sin(w * s);
+        0.45 + 0.015 * std::sin(2 * w * s) + 0.005 * std::sin(3 * w * s),
+        0.12 + 0.01 * std::sin(w * s);
   }
   return t;
 }
@@ -138,8 +139,9 @@ TEST(FillGapsWbds, RealMarkersTenFrameGaps) {
     const bool foot = m.label.find("Heel") != std::string::npos ||
                       m.label.find("MT") != std::string::npos ||
                       m.label.find("Ankle") != std::string::npos;
-    std::printf("WBDS27 %-14s max error raw %6.3f mm (RMS %5.3f), smooth %6.3f mm, pipeline %6.3f mm\n",
-                m.label.c_str(), raw * 1e3, std::sqrt(rawSq / count) * 1e3, sm * 1e3, pipe * 1e3);
+    std::printf(
+        "WBDS27 %-14s max error raw %6.3f mm (RMS %5.3f), smooth %6.3f mm, pipeline %6.3f mm\n",
+        m.label.c_str(), raw * 1e3, std::sqrt(rawSq / count) * 1e3, sm * 1e3, pipe * 1e3);
     worstSmooth[foot] = std::max(worstSmooth[foot], sm);
     worstPipe[foot] = std::max(worstPipe[foot], pipe);
     const bool pelvisOrHip = m.label.find("ASIS") != std::string::npos ||
@@ -151,9 +153,10 @@ TEST(FillGapsWbds, RealMarkersTenFrameGaps) {
     }
     EXPECT_LT(raw, foot ? 0.015 : 0.005) << m.label;
   }
-  std::printf("worst: pelvis/thigh/shank markers smooth %.3f mm pipeline %.3f mm; foot markers "
-              "smooth %.3f mm pipeline %.3f mm\n",
-              worstSmooth[0] * 1e3, worstPipe[0] * 1e3, worstSmooth[1] * 1e3, worstPipe[1] * 1e3);
+  std::printf(
+      "worst: pelvis/thigh/shank markers smooth %.3f mm pipeline %.3f mm; foot markers "
+      "smooth %.3f mm pipeline %.3f mm\n",
+      worstSmooth[0] * 1e3, worstPipe[0] * 1e3, worstSmooth[1] * 1e3, worstPipe[1] * 1e3);
   EXPECT_LT(worstSmooth[0], 2e-3);
   EXPECT_LT(worstPipe[0], 4e-3);
 }

@@ -10,8 +10,12 @@
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-double fyAt(double t) { return 600 + 200 * std::sin(2 * kPi * 2 * t); }
-double fxAt(double t) { return 50 * std::cos(2 * kPi * 3 * t); }
+double fyAt(double t) {
+  return 600 + 200 * std::sin(2 * kPi * 2 * t);
+}
+double fxAt(double t) {
+  return 50 * std::cos(2 * kPi * 3 * t);
+}
 
 exo::ForcePlate smoothPlate(double rate, double seconds) {
   exo::ForcePlate p;
@@ -95,7 +99,8 @@ TEST(Resample, OtherRatios) {
     const int frames = static_cast<int>(3.9 * to);
     const exo::ForcePlate r = exo::resamplePlate(p, to, 0.0, frames);
     double worst = 0;
-    for (int k = 20; k < frames - 20; ++k) worst = std::max(worst, std::abs(r.force(k, 1) - fyAt(k / to)));
+    for (int k = 20; k < frames - 20; ++k)
+      worst = std::max(worst, std::abs(r.force(k, 1) - fyAt(k / to)));
     std::printf("%g -> %g Hz: max |Fy - analytic| = %.3f N (disturbance 30 N)\n", from, to, worst);
     EXPECT_LT(worst, 1.0);
   }
@@ -155,7 +160,8 @@ TEST(FilterTrial, FillsFiltersAndResamples) {
     }
     EXPECT_GE(p.force(k, 1), 0.0);
   }
-  std::printf("filterTrial: COP error under load %.2f mm, Fy error %.1f N\n", worstCop * 1e3, worstFy);
+  std::printf("filterTrial: COP error under load %.2f mm, Fy error %.1f N\n", worstCop * 1e3,
+              worstFy);
   EXPECT_LT(worstCop, 0.003);
   EXPECT_LT(worstFy, 25.0);  // the 20 N cut of the synthetic file is smoothed
 }

@@ -35,7 +35,7 @@ struct EventOptions {
   /// s: a dip below the threshold lasting at most max(1, round(maxDip · rate)) plate samples
   /// inside a contact is merged into it (WBDS 34 plate 3: one sample at 300 Hz).
   double maxDip = 0.004;
-  double minContact = 0.05;      ///< s: shorter loaded runs are rejected as blips
+  double minContact = 0.05;  ///< s: shorter loaded runs are rejected as blips
   /// N: if the last sample above the threshold exceeds this, the force did not unload through
   /// the threshold but was cut (WBDS 42 plate 4: 533 N → 0; WBDS 37 plate 3: 77 N → 0): the
   /// toe-off is unknown and the contact not clean. A natural toe-off passes the threshold
@@ -69,23 +69,23 @@ struct EventOptions {
 
 /// One foot contact on one force plate.
 struct PlateContact {
-  int plate = -1;          ///< index into Trial::plates
-  std::string plateName;   ///< Trial::plates[plate].name
+  int plate = -1;         ///< index into Trial::plates
+  std::string plateName;  ///< Trial::plates[plate].name
   /// Initial contact and toe-off (s): the threshold crossings, linearly interpolated between
   /// the samples either side (upward for start, downward for end).
   double start = 0, end = 0;
   int firstSample = -1, lastSample = -1;  ///< plate rows above threshold, inclusive
-  Side side = Side::Right;   ///< foot the contact was assigned to
-  double meanCopX = 0, meanCopZ = 0;  ///< m, force-weighted mean COP over the loaded samples
-  double peakForce = 0;      ///< N, vertical
-  double footDistance = 0;   ///< m, mean horizontal distance COP → assigned foot (heel–toe)
+  Side side = Side::Right;                ///< foot the contact was assigned to
+  double meanCopX = 0, meanCopZ = 0;      ///< m, force-weighted mean COP over the loaded samples
+  double peakForce = 0;                   ///< N, vertical
+  double footDistance = 0;       ///< m, mean horizontal distance COP → assigned foot (heel–toe)
   double otherFootDistance = 0;  ///< m, the same for the other foot
   /// fraction of loaded samples where the COP is nearer the other foot and that foot stands
   double otherFootCloser = 0;
-  bool cleanStart = true;    ///< `start` is a real initial contact
-  bool cleanEnd = true;      ///< `end` is a real toe-off
-  bool clean = true;         ///< whole stance measured: usable for inverse dynamics
-  std::string note;          ///< why not clean, merged dips, ...
+  bool cleanStart = true;  ///< `start` is a real initial contact
+  bool cleanEnd = true;    ///< `end` is a real toe-off
+  bool clean = true;       ///< whole stance measured: usable for inverse dynamics
+  std::string note;        ///< why not clean, merged dips, ...
 };
 
 /// Plate contacts of a trial, in order of start time. Per plate: loaded runs (Fy > threshold),
@@ -117,13 +117,13 @@ struct EventMatch {
   Side side = Side::Right;
   GaitEvent::Kind kind = GaitEvent::Kind::InitialContact;
   int plate = -1;
-  double plateTime = 0, zeniTime = 0;  ///< s
+  double plateTime = 0, zeniTime = 0;                         ///< s
   double difference() const { return plateTime - zeniTime; }  ///< s, plate − Zeni
 };
 
 struct EventSet {
-  std::vector<GaitEvent> events;     ///< sorted by time
-  std::vector<EventMatch> matches;   ///< consistency check plate vs Zeni (uncorrected Zeni)
+  std::vector<GaitEvent> events;    ///< sorted by time
+  std::vector<EventMatch> matches;  ///< consistency check plate vs Zeni (uncorrected Zeni)
   std::vector<std::string> warnings;
   double icBias = 0;  ///< s, mean plate − Zeni IC difference added to unmatched Zeni ICs
   double toBias = 0;  ///< s, the same for toe-offs

@@ -93,7 +93,7 @@ struct GapReport {
   int trailingNaN = 0;  ///< frames of NaN at the end, left as NaN
   /// interior gaps longer than maxGap left as NaN (only when not throwing on long gaps)
   std::vector<std::pair<int, int>> unfilled;
-  bool empty = false;   ///< the track has no valid frame at all (left untouched)
+  bool empty = false;  ///< the track has no valid frame at all (left untouched)
   int filledFrames() const;
   /// "R.TT: filled frames 401–409" style summary; empty string when nothing happened.
   std::string summary() const;
@@ -182,15 +182,15 @@ Track angularAcceleration(const std::vector<Eigen::Matrix3d>& R, double fs);
 // ---------------------------------------------------------------------------------------------
 
 struct SignalOptions {
-  LowPass markers;            ///< marker low-pass (default 2nd order, 10 Hz, zero lag)
-  LowPass plates;             ///< plate force / COP / free moment low-pass (same default)
-  int maxGap = 10;            ///< longest marker gap filled (frames)
+  LowPass markers;  ///< marker low-pass (default 2nd order, 10 Hz, zero lag)
+  LowPass plates;   ///< plate force / COP / free moment low-pass (same default)
+  int maxGap = 10;  ///< longest marker gap filled (frames)
   /// A longer gap throws InputError (METHOD.md: the trial is unusable). false = leave it NaN,
   /// filter the runs either side separately and add a warning (for stages such as events that
   /// do not need the marker).
   bool throwOnLongGap = true;
-  double copThreshold = 20;   ///< N, vertical force above which the COP is meaningful
-  bool resamplePlates = true; ///< put the plates on the marker clock
+  double copThreshold = 20;    ///< N, vertical force above which the COP is meaningful
+  bool resamplePlates = true;  ///< put the plates on the marker clock
 };
 
 /// The signal stage on a whole trial, returning a new Trial:

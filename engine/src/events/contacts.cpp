@@ -25,7 +25,9 @@ double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
   return (P - (A + u * ab)).norm();
 }
 
-bool finiteRow(const Track& t, Eigen::Index i) { return t.row(i).allFinite(); }
+bool finiteRow(const Track& t, Eigen::Index i) {
+  return t.row(i).allFinite();
+}
 
 /// Horizontal (X–Z) distance from p to the border of the polygon `corners`.
 double outlineEdgeDistance(const Vec3& p, const std::vector<Vec3>& corners) {
@@ -44,7 +46,8 @@ std::vector<char> grounded(const Track& t, double rate, double height, double sp
     if (t.row(i).allFinite()) minY = std::min(minY, t(i, 1));
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!t.row(i).allFinite() || t(i, 1) > minY + height) continue;
-    const Eigen::Index a = std::max<Eigen::Index>(0, i - 1), b = std::min<Eigen::Index>(n - 1, i + 1);
+    const Eigen::Index a = std::max<Eigen::Index>(0, i - 1),
+                       b = std::min<Eigen::Index>(n - 1, i + 1);
     if (a == b || !t.row(a).allFinite() || !t.row(b).allFinite()) continue;
     const double vx = (t(b, 0) - t(a, 0)) * rate / static_cast<double>(b - a);
     const double vz = (t(b, 2) - t(a, 2)) * rate / static_cast<double>(b - a);
@@ -61,14 +64,15 @@ struct Run {
 }  // namespace
 
 std::vector<PlateContact> detectContacts(const Trial& trial, const Feet& feet,
-                                         const EventOptions& o, std::vector<std::string>* warnings) {
+                                         const EventOptions& o,
+                                         std::vector<std::string>* warnings) {
   const std::string file = trial.files.empty() ? trial.name : trial.files.back();
   for (int s = 0; s < 2; ++s)
     for (const Track* t : {&feet[s].heel, &feet[s].toe})
       if (t->rows() != trial.frameCount)
         throw InputError({trial.name, -1, -1, -1, std::string(s ? "left" : "right") + " foot"},
-                         "foot track has " + std::to_string(t->rows()) +
-                             " frames, the trial has " + std::to_string(trial.frameCount));
+                         "foot track has " + std::to_string(t->rows()) + " frames, the trial has " +
+                             std::to_string(trial.frameCount));
   if (!(trial.markerRate > 0))
     throw InputError({trial.name, -1, -1, -1, "markerRate"}, "marker rate must be positive");
   auto note = [&](const std::string& s) {

@@ -77,8 +77,8 @@ std::vector<GaitEvent> zeniEvents(const Feet& feet, const Track& pelvis, double 
       out.push_back({GaitEvent::Kind::InitialContact, static_cast<Side>(s), startTime + f / rate,
                      "Zeni 2008"});
     for (double f : extrema(toe, -1, half, o.zeniProminence))
-      out.push_back({GaitEvent::Kind::ToeOff, static_cast<Side>(s), startTime + f / rate,
-                     "Zeni 2008"});
+      out.push_back(
+          {GaitEvent::Kind::ToeOff, static_cast<Side>(s), startTime + f / rate, "Zeni 2008"});
   }
   std::sort(out.begin(), out.end(),
             [](const GaitEvent& a, const GaitEvent& b) { return a.time < b.time; });
@@ -95,7 +95,8 @@ EventSet combineEvents(const std::vector<PlateContact>& contacts,
   std::vector<PlateEvent> plateEvents;
   for (const PlateContact& c : contacts) {
     if (c.cleanStart)
-      plateEvents.push_back({{GaitEvent::Kind::InitialContact, c.side, c.start, c.plateName}, c.plate});
+      plateEvents.push_back(
+          {{GaitEvent::Kind::InitialContact, c.side, c.start, c.plateName}, c.plate});
     if (c.cleanEnd)
       plateEvents.push_back({{GaitEvent::Kind::ToeOff, c.side, c.end, c.plateName}, c.plate});
   }
@@ -201,7 +202,8 @@ Eigen::MatrixXd normalizeCycle(const Eigen::MatrixXd& columns, double rate, doub
                          " s is not inside the data (" + fmt("%.3f", startTime) + "\u2013" +
                          fmt("%.3f", startTime + static_cast<double>(n - 1) / rate) + " s)");
   const Eigen::Index a = std::max<Eigen::Index>(0, static_cast<Eigen::Index>(std::floor(u0)) - 3);
-  const Eigen::Index b = std::min<Eigen::Index>(n - 1, static_cast<Eigen::Index>(std::ceil(u1)) + 3);
+  const Eigen::Index b =
+      std::min<Eigen::Index>(n - 1, static_cast<Eigen::Index>(std::ceil(u1)) + 3);
   Eigen::VectorXd t(b - a + 1), at(kCycleSamples);
   for (Eigen::Index i = a; i <= b; ++i) t[i - a] = static_cast<double>(i);
   for (int k = 0; k < kCycleSamples; ++k)

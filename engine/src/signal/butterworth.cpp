@@ -54,9 +54,9 @@ SosFilter butterworthLowPass(int order, double cutoff, double sampleRate) {
     throw InputError({"", -1, -1, -1, "order"},
                      "Butterworth order must be 1..20, got " + std::to_string(order));
   if (!(cutoff > 0) || !(cutoff < 0.5 * sampleRate))
-    throw InputError({"", -1, -1, -1, "cutoff"},
-                     "cut-off must lie in (0, fs/2) = (0, " + num(0.5 * sampleRate) +
-                         ") Hz, got " + num(cutoff) + " Hz");
+    throw InputError({"", -1, -1, -1, "cutoff"}, "cut-off must lie in (0, fs/2) = (0, " +
+                                                     num(0.5 * sampleRate) + ") Hz, got " +
+                                                     num(cutoff) + " Hz");
   SosFilter f;
   f.order = order;
   f.cutoff = cutoff;
@@ -95,7 +95,8 @@ double magnitudeResponse(const SosFilter& f, double freq) {
       std::polar(1.0, -2.0 * std::numbers::pi * freq / f.sampleRate);  // z⁻¹
   const std::complex<double> z2 = z1 * z1;
   std::complex<double> h = 1.0;
-  for (const Biquad& s : f.sections) h *= (s.b0 + s.b1 * z1 + s.b2 * z2) / (1.0 + s.a1 * z1 + s.a2 * z2);
+  for (const Biquad& s : f.sections)
+    h *= (s.b0 + s.b1 * z1 + s.b2 * z2) / (1.0 + s.a1 * z1 + s.a2 * z2);
   return std::abs(h);
 }
 
@@ -138,8 +139,7 @@ Eigen::MatrixXd lowPassColumns(const Eigen::MatrixXd& columns, double fs, const 
   const SosFilter f = butterworthLowPass(lp.order, lp.cutoff, fs);
   Eigen::MatrixXd out(columns.rows(), columns.cols());
   for (Eigen::Index c = 0; c < columns.cols(); ++c)
-    out.col(c) = filtfilt(f, columns.col(c), lp.padding,
-                          name + "[" + std::to_string(c) + "]");
+    out.col(c) = filtfilt(f, columns.col(c), lp.padding, name + "[" + std::to_string(c) + "]");
   return out;
 }
 

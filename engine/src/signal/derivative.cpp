@@ -12,9 +12,9 @@ namespace {
 
 void needSamples(Eigen::Index n, Eigen::Index min, const char* what) {
   if (n < min)
-    throw InputError({"", -1, -1, -1, what},
-                     std::string(what) + " needs at least " + std::to_string(min) +
-                         " samples, got " + std::to_string(n));
+    throw InputError({"", -1, -1, -1, what}, std::string(what) + " needs at least " +
+                                                 std::to_string(min) + " samples, got " +
+                                                 std::to_string(n));
 }
 
 void checkFs(double fs) {
@@ -81,7 +81,8 @@ Eigen::Vector3d rotationLog(const Eigen::Matrix3d& R) {
   if (theta < 1e-6) return v;        // sin θ ≈ θ
   if (theta < std::numbers::pi - 1e-3) return v * (theta / std::sin(theta));
   // Near π: (R + Rᵀ)/2 − cos θ I = (1 − cos θ) a aᵀ; take the best-conditioned column.
-  const Eigen::Matrix3d B = (0.5 * (R + R.transpose()) - c * Eigen::Matrix3d::Identity()) / (1.0 - c);
+  const Eigen::Matrix3d B =
+      (0.5 * (R + R.transpose()) - c * Eigen::Matrix3d::Identity()) / (1.0 - c);
   Eigen::Index k = 0;
   B.diagonal().maxCoeff(&k);
   Eigen::Vector3d a = B.col(k) / std::sqrt(std::max(B(k, k), 1e-300));

@@ -30,9 +30,9 @@ ForcePlate filterPlate(const ForcePlate& p, const LowPass& lp, double copThresho
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(p.force(i, c)) || !std::isfinite(p.cop(i, c)) ||
           !std::isfinite(p.freeMoment(i, c)))
-        throw InputError({"", -1, i, -1, p.name},
-                         "plate '" + p.name + "' has a non-finite sample in row " +
-                             std::to_string(i));
+        throw InputError(
+            {"", -1, i, -1, p.name},
+            "plate '" + p.name + "' has a non-finite sample in row " + std::to_string(i));
     // Unloaded rows contribute nothing (their COP is a placeholder).
     weighted.row(i) = p.force(i, 1) > 0 ? Eigen::RowVector3d(p.force(i, 1) * p.cop.row(i))
                                         : Eigen::RowVector3d::Zero();
@@ -66,7 +66,8 @@ Trial filterTrial(const Trial& trial, const SignalOptions& o) {
                            std::to_string(trial.frameCount));
     GapReport rep;
     try {
-      m.xyz = lowPass(m.xyz, trial.markerRate, o.markers, m.label, o.maxGap, &rep, o.throwOnLongGap);
+      m.xyz =
+          lowPass(m.xyz, trial.markerRate, o.markers, m.label, o.maxGap, &rep, o.throwOnLongGap);
     } catch (const InputError& e) {
       ErrorLocation w = e.where();
       if (w.file.empty()) w.file = trial.files.empty() ? trial.name : trial.files.front();

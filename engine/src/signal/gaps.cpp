@@ -35,13 +35,14 @@ std::string GapReport::summary() const {
       s += range(filled[i].first, filled[i].second);
     }
   }
-  auto add = [&](const std::string& part) {
-    s += s.empty() ? label + ": " + part : "; " + part;
-  };
+  auto add = [&](const std::string& part) { s += s.empty() ? label + ": " + part : "; " + part; };
   for (const auto& [a, b] : unfilled)
-    add(range(a, b) + " missing (" + std::to_string(b - a + 1) + " frames, too long to fill): left NaN");
-  if (leadingNaN > 0) add("missing in the first " + std::to_string(leadingNaN) + " frames (left NaN)");
-  if (trailingNaN > 0) add("missing in the last " + std::to_string(trailingNaN) + " frames (left NaN)");
+    add(range(a, b) + " missing (" + std::to_string(b - a + 1) +
+        " frames, too long to fill): left NaN");
+  if (leadingNaN > 0)
+    add("missing in the first " + std::to_string(leadingNaN) + " frames (left NaN)");
+  if (trailingNaN > 0)
+    add("missing in the last " + std::to_string(trailingNaN) + " frames (left NaN)");
   return s;
 }
 
@@ -142,7 +143,8 @@ GapReport fillGaps(Track& track, int maxGap, const std::string& label, int conte
     for (int i = a; i <= b; ++i) at[i - a] = i;
     for (int c = 0; c < 3; ++c) {
       Eigen::VectorXd y(t.size());
-      for (Eigen::Index k = 0; k < t.size(); ++k) y[k] = track(support[static_cast<std::size_t>(k)], c);
+      for (Eigen::Index k = 0; k < t.size(); ++k)
+        y[k] = track(support[static_cast<std::size_t>(k)], c);
       const Eigen::VectorXd v = cubicSpline(t, y, at);
       for (int i = a; i <= b; ++i) track(i, c) = v[i - a];
     }

@@ -19,7 +19,8 @@ Eigen::MatrixXd resampleLinear(const Eigen::MatrixXd& y, double fromRate, double
                                double toRate, double toStart, int n) {
   checkRate(fromRate, "fromRate");
   checkRate(toRate, "toRate");
-  if (y.rows() == 0) throw InputError({"", -1, -1, -1, "signal"}, "cannot resample an empty signal");
+  if (y.rows() == 0)
+    throw InputError({"", -1, -1, -1, "signal"}, "cannot resample an empty signal");
   Eigen::MatrixXd out(std::max(n, 0), y.cols());
   const Eigen::Index last = y.rows() - 1;
   for (int k = 0; k < n; ++k) {
