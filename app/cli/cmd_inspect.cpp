@@ -1,9 +1,11 @@
 // `exosuit inspect FILE...`: what a gait file holds — format, labels, rates, frames, duration,
-// plates with their loaded intervals (Fy > 20 N), events stated by the file.
+// plates with their loaded intervals (Fy > 20 N), events stated by the file, and for marker
+// trials the detected contacts (with their foot), gait events and strides per leg.
 #include "commands.hpp"
 
 #include "exo/error.hpp"
 #include "exo/io.hpp"
+#include "exo/trial_events.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,19 +84,90 @@ void printPlates(std::ostream& os, const std::vector<ForcePlate>& plates) {
   }
 }
 
-/// Contacts and events. Today: the events the file states. The signal stage adds foot
-/// assignment and detected events here (exo::detectContacts) without changing the rest.
+const char* kindName(GaitEvent::Kind k) {
+  return k == GaitEvent::Kind::InitialContact ? "initial contact" : "toe off";
+}
+
+/// Detected contacts, events and strides (events stage, exo::detectTrialEvents): each plate
+/// contact with its assigned foot, plate ICs / toe-offs and Zeni events, strides per leg.
+void printDetected(std::ostream& os, const Trial& t) {
+  if (t.markers.empty() || t.frameCount < 4) return;
+  TrialEvents ev;
+  try {
+    ev = detectTrialEvents(t);
+  } catch (const InputError& e) {
+    os << "detected events: not available (" << e.what() << ")\n";
+    return;
+  }
+  if (!ev.feetFound) {
+    os << "foot assignment: not possible (" << ev.whyNot << ")\n";
+    os << "contacts (Fy > 20 N, foot unknown):";
+    int n = 0;
+    for (const auto& p : t.plates)
+      for (const auto& v : loadedIntervals(p)) {
+        os << "\n  " << p.name << ": " << fmt(p.startTime + v.first / p.rate) << "-"
+           << fmt(p.startTime + v.last / p.rate) << " s, max " << fmt(v.peak, 0) << " N";
+        ++n;
+      }
+    os << (n ? "\n" : " none\n");
+    os << "detected events: none (no heel / toe landmarks)\n";
+    return;
+  }
+  os << "events stage: marker set " << ev.markerSet->name << " (";
+  for (std::size_t i = 0; i < ev.landmarks.used.size(); ++i)
+    os << (i ? "; " : "") << ev.landmarks.used[i];
+  os << ")\n";
+  os << "contacts: " << ev.contacts.size() << "\n";
+  for (const auto& c : ev.contacts) {
+    os << "  " << c.plateName << ": " << fmt(c.start) << "-" << fmt(c.end) << " s, "
+       << sideName(c.side) << " foot, max " << fmt(c.peakForce, 0) << " N, COP distance "
+       << fmt(c.footDistance) << " m (other foot " << fmt(c.otherFootDistance) << " m)";
+    if (c.clean)
+      os << ", clean";
+    else
+      os << ", not clean" << (c.cleanStart ? "" : " (no IC)") << (c.cleanEnd ? "" : " (no TO)");
+    if (!c.note.empty()) os << ": " << c.note;
+    os << "\n";
+  }
+  os << "detected events: " << ev.events.events.size()
+     << " (Zeni 2008 from markers: " << ev.zeni.size()
+     << ", matched to plate events: " << ev.events.matches.size() << ", Zeni bias IC "
+     << fmt(ev.events.icBias * 1000, 1) << " ms, TO " << fmt(ev.events.toBias * 1000, 1)
+     << " ms)\n";
+  for (const auto& e : ev.events.events)
+    os << "  " << fmt(e.time) << " s  " << sideName(e.side) << ' ' << kindName(e.kind) << "  ("
+       << e.source << ")\n";
+  for (Side side : {Side::Right, Side::Left}) {
+    const auto& st = ev.strides[static_cast<int>(side)];
+    os << "strides " << sideName(side) << ": " << st.size() << "\n";
+    for (const auto& s : st) {
+      os << "  " << fmt(s.start) << "-" << fmt(s.end) << " s (" << fmt(s.end - s.start) << " s)";
+      if (s.toeOff >= 0)
+        os << ", toe off " << fmt(s.toeOff) << " s ("
+           << fmt(100 * (s.toeOff - s.start) / (s.end - s.start), 1) << " %)";
+      if (s.stanceOnPlate && s.plate >= 0 && s.plate < static_cast<int>(t.plates.size()))
+        os << ", stance on " << t.plates[s.plate].name;
+      os << "\n";
+    }
+  }
+  for (const auto& w : ev.warnings) os << "events note: " << w << "\n";
+  if (!ev.signalWarnings.empty())
+    os << "events note: low-pass of the markers: " << ev.signalWarnings.size()
+       << " note(s), first: " << ev.signalWarnings.front() << "\n";
+}
+
+/// Contacts and events: the events the file states, then what the events stage detects.
 void printContactsAndEvents(std::ostream& os, const Trial& t) {
   os << "events (from the file): ";
   if (t.events.empty()) {
     os << "none\n";
-    return;
+  } else {
+    os << t.events.size() << "\n";
+    for (const auto& e : t.events)
+      os << "  " << fmt(e.time) << " s  " << sideName(e.side) << ' ' << kindName(e.kind) << "  ("
+         << e.source << ")\n";
   }
-  os << t.events.size() << "\n";
-  for (const auto& e : t.events)
-    os << "  " << fmt(e.time) << " s  " << sideName(e.side) << ' '
-       << (e.kind == GaitEvent::Kind::InitialContact ? "initial contact" : "toe off") << "  ("
-       << e.source << ")\n";
+  printDetected(os, t);
 }
 
 void printTrial(std::ostream& os, const Trial& t) {
@@ -215,7 +288,9 @@ int run(const Args& args) {
       std::cout
           << "usage: exosuit inspect [--together] FILE...\n\n"
              "Prints what each file holds: format, labels, marker rate, frames, duration,\n"
-             "plates with their loaded intervals (Fy > 20 N) and the events the file states.\n"
+             "plates with their loaded intervals (Fy > 20 N), the events the file states and,\n"
+             "for marker trials, the detected plate contacts with their foot, gait events\n"
+             "(plate ICs / toe-offs, Zeni 2008 from the markers) and strides per leg.\n"
              "Companion files (WBDS grf beside its mkr, .forces/.mot beside a .trc) are found\n"
              "automatically. --together: all FILEs form one trial (e.g. a .trc, a GRF .mot and\n"
              "its ExternalLoads .xml).\n";
