@@ -48,3 +48,8 @@ if(EXO_BUILD_BENCHMARKS)
     exo_add_benchmark(NAME ${name} SOURCES ${src} LIBS exo_engine)
   endforeach()
 endif()
+
+# CLI smoke tests on the real exosuit binary and the clang-format check (tests/cli).
+if(TARGET exosuit)
+  add_subdirectory(cli)
+endif()
