@@ -1,110 +1,32 @@
-// The real engine pipeline behind the workbench: reads a population folder (WBDS layout:
-// subjects.csv + WBDS<id>walk…mkr.txt / grf.txt) or trial files, runs the engine stages that
-// exist in this build and translates their results into the GUI snapshot. Runs on the engine
-// thread. The translation only copies and reshapes engine results; it computes no biomechanics.
+// The real engine behind the workbench. A population folder goes through the engine's
+// Population API (loadPopulation + computePopulation: io → signal → events → body → dynamics),
+// trial files through loadTrial + runMarkerDriven; the cable stage (cableSubjectFromResult +
+// CableEvaluator) evaluates the design. This file only copies and reshapes engine results into
+// the GUI snapshot (curves, per-frame tracks for the 3D view); it computes no biomechanics.
+// Runs on the engine thread.
 #include "engine_worker.hpp"
 
-#include "exo/anthropometry.hpp"
-#include "exo/body.hpp"
-#include "exo/c3d.hpp"
+#include "exo/cable.hpp"
+#include "exo/design.hpp"
 #include "exo/error.hpp"
-#include "exo/events.hpp"
 #include "exo/io.hpp"
-#include "exo/markerset.hpp"
-#include "exo/signal.hpp"
-#if __has_include("exo/pipeline.hpp")
 #include "exo/pipeline.hpp"
-#define EXO_GUI_HAS_PIPELINE 1
-#endif
+#include "exo/population.hpp"
 
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
-#include <QRegularExpression>
 
-#include <map>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
 
 namespace exo::app {
 
 namespace {
 
-struct TrialFiles {
-  std::string id;                  ///< subject id ("27")
-  std::vector<std::string> files;  ///< what loadTrial gets
-};
-
-/// The first raw walking trial of every WBDS subject in `dir`, by subject id.
-std::vector<TrialFiles> scanWbds(const QString& dir) {
-  const QStringList mkr = QDir(dir).entryList({"WBDS*mkr.txt"}, QDir::Files, QDir::Name);
-  static const QRegularExpression re("^WBDS(\\d+)walk.*mkr\\.txt$");
-  std::map<std::string, TrialFiles> byId;
-  for (const QString& f : mkr) {
-    const auto m = re.match(f);
-    if (!m.hasMatch()) continue;
-    const std::string id = m.captured(1).toStdString();
-    if (byId.count(id)) continue;
-    TrialFiles t;
-    t.id = id;
-    t.files.push_back(QDir(dir).filePath(f).toStdString());
-    byId[id] = t;
-  }
-  std::vector<TrialFiles> out;
-  for (auto& [id, t] : byId) out.push_back(t);
-  return out;
-}
-
-const SubjectInfo* findSubject(const std::vector<SubjectInfo>& all, const std::string& id) {
-  for (const SubjectInfo& s : all) {
-    if (s.id == id) return &s;
-    // WBDS subjects.csv spells ids as "WBDS27" or "27"
-    if (s.id.size() > id.size() && s.id.compare(s.id.size() - id.size(), id.size(), id) == 0 &&
-        !std::isdigit(static_cast<unsigned char>(s.id[s.id.size() - id.size() - 1])))
-      return &s;
-  }
-  return nullptr;
-}
-
-/// Samples a per-frame plate track onto the kinematic frames (nearest row on the trial clock).
-Track onKinematicClock(const Track& t, double tStart, double rate, const Kinematics& k) {
-  Track out = Track::Zero(k.frameCount, 3);
-  for (int f = 0; f < k.frameCount; ++f) {
-    const long row = std::lround((k.timeOf(f) - tStart) * rate);
-    if (row >= 0 && row < t.rows()) out.row(f) = t.row(row);
-    else out.row(f).setConstant(std::numeric_limits<double>::quiet_NaN());
-  }
-  return out;
-}
-
-std::vector<widgets::SegmentRow> segmentRows(const Kinematics& k, const BodyModel* body) {
-  std::vector<widgets::SegmentRow> rows;
-  for (int i = 0; i < kSegmentCount; ++i) {
-    widgets::SegmentRow r;
-    const auto s = static_cast<SegmentId>(i);
-    r.segment = QString::fromUtf8(segmentName(s));
-    r.length = k.segment(s).length;
-    r.mass = body ? body->segments[static_cast<std::size_t>(i)].mass
-                  : std::numeric_limits<double>::quiet_NaN();
-    const double L = body ? body->segments[static_cast<std::size_t>(i)].length : 0;
-    r.comFraction = body && L > 0 ? body->segments[static_cast<std::size_t>(i)].com.norm() / L
-                                  : std::numeric_limits<double>::quiet_NaN();
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-/// Reads one trial: WBDS (`*mkr.txt`, with the `*grf.txt` beside it) or C3D.
-Trial readTrialFiles(const std::vector<std::string>& files) {
-  if (files.empty()) throw std::runtime_error("no trial file given");
-  const QString first = QString::fromStdString(files.front());
-  if (first.endsWith("mkr.txt")) {
-    QString grf = first;
-    grf.replace(grf.size() - 7, 3, "grf");
-    return readWbdsTrial(files.front(), QFileInfo::exists(grf) ? grf.toStdString() : "");
-  }
-  if (first.endsWith(".c3d", Qt::CaseInsensitive)) return readC3d(files.front());
-  throw std::runtime_error("cannot open " + files.front() +
-                           " in this build (readers: WBDS *mkr.txt, C3D)");
-}
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 QStringList toQt(const std::vector<std::string>& v) {
   QStringList out;
@@ -112,159 +34,239 @@ QStringList toQt(const std::vector<std::string>& v) {
   return out;
 }
 
-struct Computed {
-  SubjectResult gui;
-#ifdef EXO_GUI_HAS_PIPELINE
-  std::shared_ptr<const exo::SubjectResult> engine;
-#endif
-};
+std::vector<widgets::SegmentRow> segmentRows(const Kinematics& k, const BodyModel& body) {
+  std::vector<widgets::SegmentRow> rows;
+  for (int i = 0; i < kSegmentCount; ++i) {
+    widgets::SegmentRow r;
+    const auto s = static_cast<SegmentId>(i);
+    const auto& b = body.segments[static_cast<std::size_t>(i)];
+    r.segment = QString::fromUtf8(segmentName(s));
+    r.length = k.segment(s).length;
+    r.mass = b.mass;
+    r.comFraction = b.length > 0 ? b.com.norm() / b.length : kNaN;
+    rows.push_back(r);
+  }
+  return rows;
+}
 
-/// One subject through the engine stages available in this build.
-Computed computeSubject(const Trial& raw, const SubjectInfo& info) {
-  Computed c;
-  SubjectResult& r = c.gui;
-  r.row.info = info;
-  r.row.trial = QString::fromStdString(raw.name);
-  r.row.warnings = toQt(raw.warnings);
+std::vector<double> column(const Eigen::MatrixXd& m, Eigen::Index c) {
+  std::vector<double> v(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i) v[static_cast<std::size_t>(i)] = m(i, c);
+  return v;
+}
+template <class V>
+std::vector<double> vec(const V& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+/// Fractional cycle sample (0..kCycleSamples-1) of kinematic frame f in the displayed stride.
+double sampleOfFrame(const widgets::SceneInput& s, int f) {
+  const double span = s.strideEndFrame - s.strideStartFrame;
+  if (span <= 0) return 0;
+  const double u = std::clamp((f - s.strideStartFrame) / span, 0.0, 1.0);
+  return u * (kCycleSamples - 1);
+}
+
+/// The cable path of one subject and subsystem on the kinematic clock (for SceneModel, which
+/// poses by kinematic frame): the engine's 101 cycle-sample points linearly interpolated at each
+/// frame's cycle position; frames outside the analysed stride hold the end samples.
+widgets::SceneCable sceneCable(const SubsystemResult& r, int cableSubject,
+                               const widgets::SceneInput& s) {
+  widgets::SceneCable c;
+  c.name = r.subsystem.name;
+  c.side = r.subsystem.side;
+  const int frames = s.kinematics->frameCount;
+  c.points.assign(static_cast<std::size_t>(r.pointCount), Track::Zero(frames, 3));
+  c.tension.resize(frames);
+  const auto T = r.tension.perSubject.col(cableSubject);
+  for (int f = 0; f < frames; ++f) {
+    const double x = sampleOfFrame(s, f);
+    const int i0 = std::min(static_cast<int>(x), kCycleSamples - 2);
+    const double w = x - i0;
+    for (int p = 0; p < r.pointCount; ++p)
+      c.points[static_cast<std::size_t>(p)].row(f) =
+          ((1 - w) * r.pathPoint(cableSubject, i0, p) + w * r.pathPoint(cableSubject, i0 + 1, p))
+              .transpose();
+    c.tension(f) = (1 - w) * T(i0) + w * T(i0 + 1);
+  }
+  return c;
+}
+
+/// GUI rows and 3D scene of one computed subject.
+SubjectResult translateSubject(const exo::SubjectResult& e, const QString& trial,
+                               const std::vector<ForcePlate>& plates) {
+  SubjectResult r;
+  r.row.info = e.subject;
+  r.row.trial = trial;
+  r.row.warnings = toQt(e.warnings);
+  r.row.source = QString::fromStdString(e.description);
   auto scene = std::make_shared<widgets::SceneInput>();
-  std::shared_ptr<const Kinematics> kin;
-  const BodyModel* body = nullptr;
-  BodyModel ownBody;
-#ifdef EXO_GUI_HAS_PIPELINE
-  c.engine = runMarkerDriven(raw, info);
-  kin = c.engine->kinematics;
-  body = &c.engine->body;
-  r.row.warnings << toQt(c.engine->warnings);
-  r.row.source = QString::fromStdString(c.engine->description);
-  const LegResult& right = c.engine->leg(Side::Right);
-  if (right.hasStrides()) {
-    const Stride& st = right.used.front().stride;
-    scene->strideStartFrame = (st.start - kin->startTime) * kin->rate;
-    scene->strideEndFrame = (st.end - kin->startTime) * kin->rate;
-    r.strideSeconds = st.end - st.start;
+  const auto& kin = e.kinematics;
+  scene->kinematics = kin;
+  const LegResult& right = e.leg(Side::Right);
+  // The analysed window of the cable stage: the first used right stride, else the first one.
+  const Stride* st = right.hasStrides() ? &right.used.front().stride
+                                        : (right.strides.empty() ? nullptr : &right.strides.front());
+  if (st) {
+    scene->strideStartFrame = (st->start - kin->startTime) * kin->rate;
+    scene->strideEndFrame = (st->end - kin->startTime) * kin->rate;
+    r.strideSeconds = st->end - st->start;
   }
-  for (Side s : {Side::Right, Side::Left}) {
-    widgets::SceneForce f;
-    f.side = s;
-    f.force = c.engine->leg(s).foot.force;
-    f.cop = c.engine->leg(s).foot.cop;
-    scene->forces.push_back(std::move(f));
-  }
-#else
-  const Trial filtered = filterTrial(raw);
-  r.row.warnings << toQt(filtered.warnings);
-  const MarkerSet& set = chooseMarkerSet(filtered);
-  kin = std::make_shared<const Kinematics>(computeKinematics(filtered, set, info));
-  r.row.source = QString::fromStdString(kin->description);
-  try {
-    ownBody = buildBodyModel(info, segmentLengthsFromKinematics(*kin, info));
-    body = &ownBody;
-  } catch (const std::exception& e) {
-    r.row.warnings << QString::fromUtf8(e.what());
-  }
-  // Gait events (engine events stage): plate contacts + Zeni, the first right stride, ideally
-  // one whose stance is on a plate.
-  Feet feet;
-  for (Side sd : {Side::Right, Side::Left}) {
-    feet[static_cast<std::size_t>(sd)].heel = kin->leg(sd).heel;
-    feet[static_cast<std::size_t>(sd)].toe = kin->leg(sd).toe;
-  }
-  std::vector<std::string> evWarnings;
-  std::vector<PlateContact> contacts;
-  try {
-    contacts = detectContacts(filtered, feet, {}, &evWarnings);
-    const std::vector<GaitEvent> zeni =
-        zeniEvents(feet, kin->segment(SegmentId::Pelvis).origin, kin->rate, kin->startTime);
-    const EventSet events = combineEvents(contacts, zeni);
-    for (const auto& w : events.warnings) evWarnings.push_back(w);
-    const std::vector<Stride> strides = findStrides(events.events, contacts, Side::Right);
-    const Stride* pick = nullptr;
-    for (const Stride& st : strides)
-      if (st.stanceOnPlate && !pick) pick = &st;
-    if (!pick && !strides.empty()) pick = &strides.front();
-    if (pick) {
-      scene->strideStartFrame = (pick->start - kin->startTime) * kin->rate;
-      scene->strideEndFrame = (pick->end - kin->startTime) * kin->rate;
-      r.strideSeconds = pick->end - pick->start;
-      scene->label = QString::fromStdString(pick->stanceOnPlate ? "right stride, stance on plate"
-                                                                : "right stride");
-    } else {
-      evWarnings.push_back("no complete right stride found: the timeline spans the whole trial");
-    }
-  } catch (const std::exception& e) {
-    evWarnings.push_back(std::string("gait events: ") + e.what());
-  }
-  r.row.warnings << toQt(evWarnings);
-  for (std::size_t i = 0; i < filtered.plates.size(); ++i) {
-    const ForcePlate& p = filtered.plates[i];
-    widgets::SceneForce f;
-    f.side = Side::Right;
-    for (const PlateContact& pc : contacts)
-      if (pc.plate == static_cast<int>(i)) f.side = pc.side;
-    f.force = onKinematicClock(p.force, p.startTime, p.rate, *kin);
-    f.cop = onKinematicClock(p.cop, p.startTime, p.rate, *kin);
-    scene->forces.push_back(std::move(f));
-  }
-#endif
   if (scene->strideEndFrame <= scene->strideStartFrame) {
     scene->strideStartFrame = 0;
     scene->strideEndFrame = std::max(0, kin->frameCount - 1);
     r.strideSeconds = kin->frameCount > 1 ? (kin->frameCount - 1) / kin->rate : 1.0;
+    r.row.warnings << QStringLiteral("no right stride: the timeline spans the whole trial");
+  }
+  for (Side s : {Side::Right, Side::Left}) {
+    widgets::SceneForce f;
+    f.side = s;
+    f.force = e.leg(s).foot.force;
+    f.cop = e.leg(s).foot.cop;
+    scene->forces.push_back(std::move(f));
   }
   for (const std::string& n : kin->notes) r.row.warnings << QString::fromStdString(n);
-  for (std::size_t i = 0; i < raw.plates.size(); ++i) {
-    const ForcePlate& p = raw.plates[i];
+  for (const ForcePlate& p : plates) {
     if (p.corners.size() != 4) continue;
     widgets::ScenePlate sp;
     sp.name = p.name;
-    for (int k = 0; k < 4; ++k) sp.corners[static_cast<std::size_t>(k)] = p.corners[static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < 4; ++k) sp.corners[k] = p.corners[k];
     scene->plates.push_back(sp);
   }
-  scene->kinematics = kin;
   scene->label = QString("%1 · %2%3")
-                     .arg(QString::fromStdString(info.id), r.row.trial,
-                          scene->label.isEmpty() ? QString() : " · " + scene->label);
-  r.segments = segmentRows(*kin, body);
+                     .arg(QString::fromStdString(e.subject.id), trial,
+                          st ? (st->stanceOnPlate ? " · right stride, stance on plate"
+                                                  : " · right stride")
+                             : "");
+  r.segments = segmentRows(*kin, e.body);
   r.scene = scene;
-  return c;
+  return r;
 }
 
-#ifdef EXO_GUI_HAS_PIPELINE
-/// Joint-moment charts: per joint, right and left flexion (Z, distal axes, N·m/kg), each subject's
-/// stride mean and the population mean ± SD (engine curveStats over subjects).
-void addMomentCharts(PopulationSnapshot& snap, const std::vector<Computed>& all) {
+QString title(const char* s) {
+  const QString q = QString::fromUtf8(s);
+  return q.left(1).toUpper() + q.mid(1);
+}
+
+/// Joint-moment charts: per joint, right and left sagittal (Z, distal axes, N·m/kg): the
+/// population mean ± SD of PopulationResult and each subject's stride-mean curve.
+void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
+                     const std::vector<const exo::SubjectResult*>& shown) {
   for (Joint j : {Joint::Hip, Joint::Knee, Joint::Ankle}) {
     CurveGroup g;
     g.id = QString("moment.%1").arg(jointName(j));
-    const QString jn = QString::fromUtf8(jointName(j));
-    g.title = QString("%1 moment (sagittal, biological)").arg(jn.left(1).toUpper() + jn.mid(1));
-    g.yLabel = "N·m/kg";
+    g.title = QString("%1 moment, biological (+ %2)")
+                  .arg(title(jointName(j)),
+                       j == Joint::Hip ? "flexor" : j == Joint::Knee ? "extensor" : "dorsiflexor");
+    g.yLabel = "moment (N·m/kg)";
     for (Side s : {Side::Right, Side::Left}) {
       CurveGroup::Entry e;
-      e.name = QString::fromUtf8(sideName(s));
+      e.name = s == Side::Right ? "right" : "left";
       e.color = widgets::sideColor(s);
-      std::vector<const CycleCurves*> curves;
-      for (const Computed& c : all) {
-        const LegResult& leg = c.engine->leg(s);
-        if (!leg.hasStrides()) {
-          e.perSubject.emplace_back();
-          continue;
-        }
-        const CycleCurves& m = leg.meanMoment(j).mean;
-        curves.push_back(&m);
-        e.perSubject.emplace_back(m.col(2).data(), m.col(2).data() + kCycleSamples);
+      const CurveStats& st = pop.meanMoment(s, j);
+      if (st.n > 0 && st.mean.cols() > 2) {
+        e.mean = column(st.mean, 2);
+        e.sd = column(st.sd, 2);
       }
-      if (!curves.empty()) {
-        const CurveStats st = curveStats(curves);
-        e.mean.assign(st.mean.col(2).data(), st.mean.col(2).data() + kCycleSamples);
-        e.sd.assign(st.sd.col(2).data(), st.sd.col(2).data() + kCycleSamples);
+      for (const exo::SubjectResult* r : shown) {
+        const LegResult& leg = r->leg(s);
+        if (!leg.hasStrides() || leg.meanMoment(j).mean.cols() < 3) e.perSubject.emplace_back();
+        else e.perSubject.push_back(column(leg.meanMoment(j).mean, 2));
       }
       g.entries.push_back(std::move(e));
     }
     snap.charts.push_back(std::move(g));
   }
 }
-#endif
+
+QColor subsystemColor(const CableSubsystem& c) {
+  // Hue by joint, shade by side (right darker / left lighter).
+  QColor base = c.joint == Joint::Hip ? QColor(31, 119, 180)
+                : c.joint == Joint::Knee ? QColor(44, 160, 44) : QColor(214, 39, 40);
+  return c.side == Side::Right ? base : base.lighter(150);
+}
+
+QString subsystemLabel(const CableSubsystem& c) {
+  return QString("%1 %2").arg(QString::fromUtf8(jointName(c.joint)),
+                              c.side == Side::Right ? "R" : "L");
+}
+
+/// One chart entry from an engine CurveSet: mean, SD and each shown subject's column
+/// (`cableIndex[i]` = column of shown subject i in the cable population, -1 = none).
+CurveGroup::Entry entryOf(const CurveSet& cs, const std::vector<int>& cableIndex, QString name,
+                          QColor color) {
+  CurveGroup::Entry e;
+  e.name = std::move(name);
+  e.color = color;
+  e.mean = vec(cs.mean);
+  e.sd = vec(cs.sd);
+  for (int k : cableIndex) {
+    if (k < 0) e.perSubject.emplace_back();
+    else e.perSubject.push_back(column(cs.perSubject, k));
+  }
+  return e;
+}
+
+/// Cable charts: tension, extension, flexion moment arm at the own joint, motor torque, and the
+/// demanded vs delivered cable flexion moment, one entry per (assisted) subsystem.
+void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
+                    const std::vector<int>& cableIndex) {
+  struct Spec {
+    const char* id;
+    const char* title;
+    const char* y;
+    const CurveSet& (*get)(const SubsystemResult&);
+    bool assistedOnly;
+  };
+  static const Spec specs[] = {
+      {"cable.tension", "Cable tension", "tension (N)",
+       [](const SubsystemResult& r) -> const CurveSet& { return r.tension; }, true},
+      {"cable.extension", "Cable extension Δl (0 at own heel strike)", "Δl (m)",
+       [](const SubsystemResult& r) -> const CurveSet& { return r.extension; }, false},
+      {"cable.momentArm", "Flexion moment arm at the cable's joint", "m_z (m)",
+       [](const SubsystemResult& r) -> const CurveSet& {
+         return r.momentArm[static_cast<std::size_t>(r.subsystem.joint)][2];
+       },
+       false},
+      {"cable.motorTorque", "Motor torque (shaft)", "torque (N·m)",
+       [](const SubsystemResult& r) -> const CurveSet& { return r.motorTorque; }, true},
+  };
+  for (const Spec& sp : specs) {
+    CurveGroup g;
+    g.id = sp.id;
+    g.title = sp.title;
+    g.yLabel = sp.y;
+    for (const auto& sub : cr.subsystems) {
+      if (!sub || (sp.assistedOnly && sub->subsystem.assistance <= 0)) continue;
+      g.entries.push_back(entryOf(sp.get(*sub), cableIndex, subsystemLabel(sub->subsystem),
+                                  subsystemColor(sub->subsystem)));
+    }
+    if (!g.entries.empty()) snap.charts.push_back(std::move(g));
+  }
+  // Assisted vs biological: per assisted joint of the right leg, the demanded moment p·M_bio
+  // and the moment the cable delivers T·m_z (N·m, distal axes).
+  for (const auto& sub : cr.subsystems) {
+    if (!sub || sub->subsystem.assistance <= 0 || sub->subsystem.side != Side::Right) continue;
+    const CableSubsystem& c = sub->subsystem;
+    CurveGroup g;
+    g.id = QString("cable.assist.%1").arg(jointName(c.joint));
+    g.title = QString("%1 R: demanded %2 % · M_bio vs cable T·m_z")
+                  .arg(title(jointName(c.joint)))
+                  .arg(100 * c.assistance, 0, 'g', 3);
+    g.yLabel = "moment (N·m)";
+    g.entries.push_back(entryOf(sub->demand, cableIndex, "demand", QColor(90, 90, 90)));
+    g.entries.push_back(
+        entryOf(sub->cableMoment[static_cast<std::size_t>(c.joint)][2], cableIndex, "cable",
+                subsystemColor(c)));
+    snap.charts.push_back(std::move(g));
+  }
+}
+
+/// Dynamics results survive between requests: design edits re-use every subject.
+DynamicsCache& dynamicsCache() {
+  static DynamicsCache cache;
+  return cache;
+}
 
 }  // namespace
 
@@ -275,69 +277,140 @@ ComputeFunction makeEngineCompute() {
     timer.start();
     auto snap = std::make_shared<PopulationSnapshot>();
     snap->requestId = req.id;
-    snap->designName = req.designFile.isEmpty() ? QStringLiteral("default design")
-                                                : QFileInfo(req.designFile).fileName();
-    if (!req.designFile.isEmpty())
-      snap->warnings << QStringLiteral("design files are not read by this build yet; "
-                                       "the default design is shown");
-    std::vector<TrialFiles> trials;
-    std::vector<SubjectInfo> infos;
+    // Design first: a bad file fails fast with the engine's message (file, line, field).
+    Design design = defaultDesign();
+    snap->designName = QStringLiteral("default design");
+    if (!req.designFile.isEmpty()) {
+      try {
+        design = loadDesign(req.designFile.toStdString());
+      } catch (const std::exception& e) {
+        throw std::runtime_error("cannot use design file " + req.designFile.toStdString() + ": " +
+                                 e.what());
+      }
+      snap->designName = QString::fromStdString(design.name) + " (" +
+                         QFileInfo(req.designFile).fileName() + ")";
+    }
+
+    PopulationResult pop;
+    std::vector<QString> trialNames;
+    std::vector<std::vector<std::string>> trialFiles;
+    PopulationOptions opts;
     if (!req.populationDir.isEmpty()) {
       snap->source = req.populationDir;
       if (!QFileInfo(req.populationDir).isDir())
         throw std::runtime_error("population folder not found: " + req.populationDir.toStdString());
-      const QString csv = QDir(req.populationDir).filePath("subjects.csv");
-      if (QFileInfo::exists(csv)) infos = readSubjectsCsv(csv.toStdString());
-      trials = scanWbds(req.populationDir);
-      if (trials.empty())
-        throw std::runtime_error("no WBDS trials (WBDS<id>walk…mkr.txt) in " +
-                                 req.populationDir.toStdString());
+      const Population all = loadPopulation(req.populationDir.toStdString());
+      snap->warnings << toQt(all.warnings);
+      // Chunks of one subject per core: progress and cancellation between chunks.
+      const int chunk = std::max(1u, std::thread::hardware_concurrency());
+      const int n = static_cast<int>(all.subjects.size());
+      for (int i0 = 0; i0 < n; i0 += chunk) {
+        cancel.check();
+        progress(static_cast<double>(i0) / n,
+                 QString("Computing subjects %1–%2 of %3…").arg(i0 + 1).arg(std::min(n, i0 + chunk)).arg(n));
+        Population part;
+        part.folder = all.folder;
+        for (int i = i0; i < std::min(n, i0 + chunk); ++i)
+          part.subjects.push_back(all.subjects[static_cast<std::size_t>(i)]);
+        PopulationResult pr = computePopulation(part, opts, &dynamicsCache());
+        for (std::size_t k = 0; k < pr.subjects.size(); ++k) {
+          pop.subjects.push_back(std::move(pr.subjects[k]));
+          const auto& t = part.subjects[k].trials;
+          trialFiles.push_back(t.empty() ? std::vector<std::string>{} : t.front());
+        }
+      }
+      summarizePopulation(pop);
     } else {
       snap->source = req.trialFiles.join(", ");
-      TrialFiles t;
-      for (const QString& f : req.trialFiles) t.files.push_back(f.toStdString());
-      trials.push_back(t);
-    }
-    std::vector<Computed> computed;
-    std::vector<SubjectResult> failedRows;
-    const int n = static_cast<int>(trials.size());
-    for (int i = 0; i < n; ++i) {
-      cancel.check();
-      const TrialFiles& t = trials[static_cast<std::size_t>(i)];
-      progress(static_cast<double>(i) / n,
-               QString("Computing subject %1 (%2 of %3)…")
-                   .arg(QString::fromStdString(t.id.empty() ? t.files.front() : t.id))
-                   .arg(i + 1)
-                   .arg(n));
+      std::vector<std::string> files;
+      for (const QString& f : req.trialFiles) files.push_back(f.toStdString());
+      progress(0.1, QStringLiteral("Reading and computing the trial…"));
+      const Trial raw = loadTrial(files);
+      SubjectInfo info = raw.subject.value_or(SubjectInfo{});
+      if (info.id.empty()) info.id = raw.name;
+      SubjectOutcome o;
+      o.subject = info;
       try {
-        const Trial raw = readTrialFiles(t.files);
-        SubjectInfo info;
-        if (const SubjectInfo* s = findSubject(infos, t.id)) info = *s;
-        else if (raw.subject) info = *raw.subject;
-        if (info.id.empty()) info.id = t.id.empty() ? raw.name : t.id;
-        computed.push_back(computeSubject(raw, info));
+        o.result = runMarkerDriven(raw, info, opts.pipeline);
       } catch (const std::exception& e) {
-        // Keep the subject in the list, without a body, with the reason.
-        const QString why = QString::fromUtf8(e.what());
-        snap->warnings << QString("%1: %2").arg(QString::fromStdString(t.id), why);
-        Computed failed;
-        if (const SubjectInfo* s = findSubject(infos, t.id)) failed.gui.row.info = *s;
-        if (failed.gui.row.info.id.empty()) failed.gui.row.info.id = t.id;
-        failed.gui.row.warnings << QStringLiteral("not computed: ") + why;
-        failedRows.push_back(std::move(failed.gui));
+        o.error = e.what();
       }
+      pop.subjects.push_back(std::move(o));
+      trialFiles.push_back(files);
+      summarizePopulation(pop);
     }
     cancel.check();
-    if (computed.empty())
+
+    // Computed subjects first (chart per-subject index = snapshot subject index), failed last.
+    std::vector<const exo::SubjectResult*> shown;
+    std::vector<SubjectResult> failedRows;
+    for (std::size_t i = 0; i < pop.subjects.size(); ++i) {
+      const SubjectOutcome& o = pop.subjects[i];
+      if (!o.result) {
+        snap->warnings << QString("%1: %2").arg(QString::fromStdString(o.subject.id),
+                                                QString::fromStdString(o.error));
+        SubjectResult f;
+        f.row.info = o.subject;
+        f.row.warnings << QStringLiteral("not computed: ") + QString::fromStdString(o.error);
+        failedRows.push_back(std::move(f));
+        continue;
+      }
+      // Plate outlines for the floor (io only; the pipeline result has no plate geometry).
+      std::vector<ForcePlate> plates;
+      QString trialName;
+      try {
+        if (!trialFiles[i].empty()) {
+          const Trial t = loadTrial(trialFiles[i]);
+          plates = t.plates;
+          trialName = QString::fromStdString(t.name);
+        }
+      } catch (const std::exception&) {
+      }
+      shown.push_back(o.result.get());
+      snap->subjects.push_back(translateSubject(*o.result, trialName, plates));
+    }
+    if (shown.empty())
       throw std::runtime_error(
           ("no subject could be computed" +
            (snap->warnings.isEmpty() ? QString() : QString(": ") + snap->warnings.join("; ")))
               .toStdString());
-#ifdef EXO_GUI_HAS_PIPELINE
-    addMomentCharts(*snap, computed);
-#endif
-    for (Computed& c : computed) snap->subjects.push_back(std::move(c.gui));
-    // Subjects that failed go last, so chart per-subject indices (computed ones) stay aligned.
+    addMomentCharts(*snap, pop, shown);
+
+    // Cable stage: one cable subject per computed subject that has a right stride.
+    cancel.check();
+    progress(0.9, QStringLiteral("Evaluating the cables…"));
+    auto cablePop = std::make_shared<CablePopulation>();
+    std::vector<int> cableIndex;
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      try {
+        cablePop->subjects.push_back(cableSubjectFromResult(*shown[i]));
+        cableIndex.push_back(static_cast<int>(cablePop->subjects.size()) - 1);
+        for (const auto& n : cablePop->subjects.back().notes)
+          snap->subjects[i].row.warnings << "cables: " + QString::fromStdString(n);
+      } catch (const std::exception& e) {
+        cableIndex.push_back(-1);
+        snap->subjects[i].row.warnings << QStringLiteral("no cables: ") + e.what();
+      }
+    }
+    if (!cablePop->subjects.empty()) {
+      CableEvaluator evaluator(cablePop);
+      const std::shared_ptr<const CableResult> cr = evaluator.evaluate(design);
+      addCableCharts(*snap, *cr, cableIndex);
+      double maxT = 0;
+      for (const auto& sub : cr->subsystems)
+        if (sub) maxT = std::max(maxT, sub->tension.perSubject.maxCoeff());
+      for (std::size_t i = 0; i < shown.size(); ++i) {
+        if (cableIndex[i] < 0) continue;
+        auto scene = std::make_shared<widgets::SceneInput>(*snap->subjects[i].scene);
+        for (const auto& sub : cr->subsystems)
+          if (sub) scene->cables.push_back(sceneCable(*sub, cableIndex[i], *scene));
+        scene->maxTension = maxT > 0 ? maxT : 1.0;
+        snap->subjects[i].scene = scene;
+      }
+      snap->cables = cr;
+      snap->cableIndex = cableIndex;
+    }
+    snap->population = std::make_shared<const PopulationResult>(std::move(pop));
     for (SubjectResult& f : failedRows) snap->subjects.push_back(std::move(f));
     progress(1.0, QStringLiteral("Done"));
     snap->computeMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;

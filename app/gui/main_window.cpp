@@ -302,7 +302,7 @@ void MainWindow::showEmptyState(const QString& why) {
   anthro_->clear();
   charts_->setPlaceholder(tr("No population loaded.\n\n%1\n\nFile ▸ Open Population… loads a "
                              "folder of WBDS trials; File ▸ Open Trial Files… loads WBDS, "
-                             "TRC+MOT or C3D trials.")
+                             "TRC+MOT (+ .forces / external loads .xml), C3D, CSV or Winter 2D trials.")
                               .arg(why));
   view_->requestRender();
 }
@@ -345,7 +345,7 @@ void MainWindow::openPopulationDialog() {
 void MainWindow::openTrialsDialog() {
   const QStringList files = QFileDialog::getOpenFileNames(
       this, tr("Open Trial Files"), {},
-      tr("Gait trials (*.txt *.trc *.mot *.sto *.c3d *.csv);;All files (*)"));
+      tr("Gait trials (*.txt *.trc *.mot *.sto *.forces *.xml *.c3d *.csv);;All files (*)"));
   if (!files.isEmpty()) loadTrialFiles(files, design_);
 }
 

@@ -18,6 +18,11 @@
 #include <memory>
 #include <vector>
 
+namespace exo {
+struct PopulationResult;
+struct CableResult;
+}  // namespace exo
+
 namespace exo::app {
 
 struct SubjectResult {
@@ -48,6 +53,10 @@ struct PopulationSnapshot {
   std::vector<CurveGroup> charts;
   QStringList warnings;
   double computeMs = 0;
+  /// The engine results the charts were copied from (for tests and exports; may be null).
+  std::shared_ptr<const exo::PopulationResult> population;
+  std::shared_ptr<const exo::CableResult> cables;
+  std::vector<int> cableIndex;  ///< per computed subject: column in `cables`, -1 = none
 };
 
 using SnapshotPtr = std::shared_ptr<const PopulationSnapshot>;

@@ -42,7 +42,7 @@ inline app::SnapshotPtr makeSyntheticSnapshot(int subjects = 3, const QString& s
     scene->strideStartFrame = 0;
     scene->strideEndFrame = g.strideTime * g.rate;
     app::SubjectResult r;
-    r.row.info.id = "S" + std::to_string(s + 1);
+    r.row.info.id = std::string("S").append(std::to_string(s + 1));
     r.row.info.sex = s % 2 ? Sex::Female : Sex::Male;
     r.row.info.height = 1.70 + 0.02 * s;
     r.row.info.mass = 70 + s;

@@ -10,6 +10,9 @@
 #include "main_window.hpp"
 #include "synthetic_snapshot.hpp"
 
+#include "exo/cable.hpp"
+#include "exo/population.hpp"
+
 #include <QChart>
 #include <QFile>
 #include <QFileInfo>
@@ -58,7 +61,7 @@ TEST(MainWindow, OpensWithTheDefaultPopulationAndRendersABody) {
   // The ten WBDS subjects are listed, each with a body model.
   EXPECT_EQ(w.subjects()->rowCount(), 10);
   int withBody = 0;
-  for (const SubjectResult& s : w.snapshot()->subjects) withBody += s.scene != nullptr;
+  for (const app::SubjectResult& s : w.snapshot()->subjects) withBody += s.scene != nullptr;
   EXPECT_GE(withBody, 9);
   EXPECT_EQ(w.currentSubject(), 0);
   const QImage body = grabView(w);
@@ -69,6 +72,87 @@ TEST(MainWindow, OpensWithTheDefaultPopulationAndRendersABody) {
   const double h = w.snapshot()->subjects[0].row.info.height;
   EXPECT_GT(b[3] - b[2], 0.75 * h);
   EXPECT_LT(b[3] - b[2], 1.25 * h);
+
+  // Charts carry the engine's arrays: joint moments (PopulationResult, N·m/kg, sagittal Z) and
+  // the default design's cable results (CableResult), for the selected subject and the mean.
+  const SnapshotPtr snap = w.snapshot();
+  ASSERT_TRUE(snap->population);
+  ASSERT_TRUE(snap->cables);
+  const auto seriesEqual = [&](const QString& id, int entry, const Eigen::VectorXd& subject,
+                               const Eigen::VectorXd& mean, const Eigen::VectorXd& sd) {
+    widgets::CycleChart* c = w.charts()->chart(id);
+    ASSERT_TRUE(c) << id.toStdString();
+    const auto subj = c->seriesPoints(entry, "subject");
+    const auto mn = c->seriesPoints(entry, "mean");
+    const auto up = c->seriesPoints(entry, "upper");
+    ASSERT_EQ(subj.size(), static_cast<std::size_t>(kCycleSamples)) << id.toStdString();
+    ASSERT_EQ(mn.size(), static_cast<std::size_t>(kCycleSamples));
+    for (int i = 0; i < kCycleSamples; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      EXPECT_DOUBLE_EQ(subj[k].y(), subject(i)) << id.toStdString() << " sample " << i;
+      EXPECT_DOUBLE_EQ(mn[k].y(), mean(i));
+      EXPECT_DOUBLE_EQ(up[k].y(), mean(i) + sd(i));
+    }
+  };
+  int checkedMoments = 0, checkedCables = 0;
+  for (int subject : {0, 2}) {
+    w.selectSubject(subject);
+    const auto& shown = snap->subjects[static_cast<std::size_t>(subject)];
+    // Find this subject's engine result by id.
+    const exo::SubjectResult* er = nullptr;
+    for (const SubjectOutcome& o : snap->population->subjects)
+      if (o.result && o.subject.id == shown.row.info.id) er = o.result.get();
+    ASSERT_TRUE(er);
+    for (Side s : {Side::Right, Side::Left}) {
+      const int entry = s == Side::Right ? 0 : 1;
+      for (Joint j : {Joint::Hip, Joint::Knee, Joint::Ankle}) {
+        if (!er->leg(s).hasStrides()) continue;
+        const CurveStats& pm = snap->population->meanMoment(s, j);
+        seriesEqual(QString("moment.%1").arg(jointName(j)), entry,
+                    er->leg(s).meanMoment(j).mean.col(2), pm.mean.col(2), pm.sd.col(2));
+        ++checkedMoments;
+      }
+    }
+    const int col = snap->cableIndex[static_cast<std::size_t>(subject)];
+    ASSERT_GE(col, 0);
+    EXPECT_EQ(shown.scene->cables.size(), snap->cables->design.subsystems.size());
+    const SubsystemResult* hip = snap->cables->find(Joint::Hip, Side::Right);
+    ASSERT_TRUE(hip);
+    EXPECT_GT(hip->tension.perSubject.col(col).maxCoeff(), 1.0);  // the hip cable pulls
+    seriesEqual("cable.tension", 0, hip->tension.perSubject.col(col), hip->tension.mean,
+                hip->tension.sd);
+    seriesEqual("cable.extension", 0, hip->extension.perSubject.col(col), hip->extension.mean,
+                hip->extension.sd);
+    const CurveSet& arm = hip->momentArm[static_cast<std::size_t>(Joint::Hip)][2];
+    seriesEqual("cable.momentArm", 0, arm.perSubject.col(col), arm.mean, arm.sd);
+    seriesEqual("cable.motorTorque", 0, hip->motorTorque.perSubject.col(col),
+                hip->motorTorque.mean, hip->motorTorque.sd);
+    seriesEqual("cable.assist.hip", 0, hip->demand.perSubject.col(col), hip->demand.mean,
+                hip->demand.sd);
+    const CurveSet& cm = hip->cableMoment[static_cast<std::size_t>(Joint::Hip)][2];
+    seriesEqual("cable.assist.hip", 1, cm.perSubject.col(col), cm.mean, cm.sd);
+    ++checkedCables;
+  }
+  EXPECT_GE(checkedMoments, 6);
+  EXPECT_EQ(checkedCables, 2);
+}
+
+TEST(MainWindow, ABadDesignFileGivesAClearMessage) {
+  QTemporaryDir dir;
+  const QString bad = dir.filePath("broken.json");
+  {
+    QFile f(bad);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{\"schemaVersion\": 1, \"name\": \"x\", \"subsystems\": [ }");
+  }
+  MainWindow w(makeEngineCompute());
+  w.show();
+  w.loadPopulation(QStringLiteral(EXO_SHARED_DATA "/wbds"), bad);
+  QSignalSpy spy(&w, &MainWindow::populationSettled);
+  ASSERT_TRUE(spy.wait(20000));
+  EXPECT_FALSE(spy.at(0).at(0).toBool());
+  EXPECT_TRUE(w.stateText().contains("broken.json")) << w.stateText().toStdString();
+  EXPECT_TRUE(w.stateText().contains("design")) << w.stateText().toStdString();
 }
 
 TEST(MainWindow, ScrubbingChangesThePoseAndMovesTheChartCursor) {

@@ -13,6 +13,8 @@
 #include <QLineSeries>
 #include <QMenu>
 #include <QPainter>
+#include <QScrollArea>
+#include <QVBoxLayout>
 #include <QSvgGenerator>
 #include <QTextStream>
 #include <QValueAxis>
@@ -51,7 +53,7 @@ CycleChart::CycleChart(QWidget* parent) : QChartView(parent) {
   c->addAxis(ay_, Qt::AlignLeft);
   setChart(c);
   setRenderHint(QPainter::Antialiasing);
-  setMinimumSize(220, 160);
+  setMinimumSize(220, 210);
   setCursor(0);
 }
 
@@ -272,7 +274,18 @@ bool CycleChart::exportSvg(const QString& path, QSize size) {
 }
 
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
-  grid_ = new QGridLayout(this);
+  // The charts sit in a vertically scrolling grid: each keeps a readable height however many
+  // quantities the engine delivers.
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* inner = new QWidget(scroll);
+  scroll->setWidget(inner);
+  outer->addWidget(scroll);
+  grid_ = new QGridLayout(inner);
   grid_->setContentsMargins(2, 2, 2, 2);
   grid_->setSpacing(2);
   placeholder_ = new QLabel(this);
@@ -303,11 +316,11 @@ void ChartsPanel::setCharts(const std::vector<ChartSpec>& specs) {
     charts_.pop_back();
   }
   while (charts_.size() < specs.size()) {
-    auto* c = new CycleChart(this);
+    auto* c = new CycleChart(grid_->parentWidget());
     connect(c, &CycleChart::timeClicked, this, &ChartsPanel::timeClicked);
     charts_.push_back(c);
   }
-  const int cols = specs.size() > 4 ? 3 : 2;
+  const int cols = 2;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     charts_[i]->setSpec(specs[i]);
     charts_[i]->setCursor(cursor_);
