@@ -155,10 +155,10 @@ void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
   for (Joint j : {Joint::Hip, Joint::Knee, Joint::Ankle}) {
     CurveGroup g;
     g.id = QString("moment.%1").arg(jointName(j));
-    g.title = QString("%1 moment, biological (+ %2)")
+    g.title = QString("%1 moment (+ %2)")
                   .arg(title(jointName(j)),
                        j == Joint::Hip ? "flexor" : j == Joint::Knee ? "extensor" : "dorsiflexor");
-    g.yLabel = "moment (N·m/kg)";
+    g.yLabel = "N·m/kg";
     for (Side s : {Side::Right, Side::Left}) {
       CurveGroup::Entry e;
       e.name = s == Side::Right ? "right" : "left";
@@ -186,10 +186,6 @@ QColor subsystemColor(const CableSubsystem& c) {
   return c.side == Side::Right ? base : base.lighter(150);
 }
 
-QString subsystemLabel(const CableSubsystem& c) {
-  return QString("%1 %2").arg(QString::fromUtf8(jointName(c.joint)),
-                              c.side == Side::Right ? "R" : "L");
-}
 
 /// One chart entry from an engine CurveSet: mean, SD and each shown subject's column
 /// (`cableIndex[i]` = column of shown subject i in the cable population, -1 = none).
@@ -207,8 +203,9 @@ CurveGroup::Entry entryOf(const CurveSet& cs, const std::vector<int>& cableIndex
   return e;
 }
 
-/// Cable charts: tension, extension, flexion moment arm at the own joint, motor torque, and the
-/// demanded vs delivered cable flexion moment, one entry per (assisted) subsystem.
+/// Cable charts per joint (right and left): tension and motor torque of assisted subsystems,
+/// extension and flexion moment arm at the cable's own joint of all; then per assisted right-leg
+/// joint the demanded vs delivered cable flexion moment.
 void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
                     const std::vector<int>& cableIndex) {
   struct Spec {
@@ -219,29 +216,33 @@ void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
     bool assistedOnly;
   };
   static const Spec specs[] = {
-      {"cable.tension", "Cable tension", "tension (N)",
+      {"cable.tension", "cable tension", "N",
        [](const SubsystemResult& r) -> const CurveSet& { return r.tension; }, true},
-      {"cable.extension", "Cable extension Δl (0 at own heel strike)", "Δl (m)",
+      {"cable.motorTorque", "motor torque (shaft)", "N·m",
+       [](const SubsystemResult& r) -> const CurveSet& { return r.motorTorque; }, true},
+      {"cable.extension", "cable extension Δl", "m",
        [](const SubsystemResult& r) -> const CurveSet& { return r.extension; }, false},
-      {"cable.momentArm", "Flexion moment arm at the cable's joint", "m_z (m)",
+      {"cable.momentArm", "cable flexion moment arm", "m",
        [](const SubsystemResult& r) -> const CurveSet& {
          return r.momentArm[static_cast<std::size_t>(r.subsystem.joint)][2];
        },
        false},
-      {"cable.motorTorque", "Motor torque (shaft)", "torque (N·m)",
-       [](const SubsystemResult& r) -> const CurveSet& { return r.motorTorque; }, true},
   };
+  // One chart per quantity and joint, right and left leg as in the moment charts.
   for (const Spec& sp : specs) {
-    CurveGroup g;
-    g.id = sp.id;
-    g.title = sp.title;
-    g.yLabel = sp.y;
-    for (const auto& sub : cr.subsystems) {
-      if (!sub || (sp.assistedOnly && sub->subsystem.assistance <= 0)) continue;
-      g.entries.push_back(entryOf(sp.get(*sub), cableIndex, subsystemLabel(sub->subsystem),
-                                  subsystemColor(sub->subsystem)));
+    for (Joint j : {Joint::Hip, Joint::Knee, Joint::Ankle}) {
+      CurveGroup g;
+      g.id = QString("%1.%2").arg(sp.id, jointName(j));
+      g.title = QString("%1 %2").arg(title(jointName(j)), sp.title);
+      g.yLabel = sp.y;
+      for (Side s : {Side::Right, Side::Left}) {
+        const SubsystemResult* sub = cr.find(j, s);
+        if (!sub || (sp.assistedOnly && sub->subsystem.assistance <= 0)) continue;
+        g.entries.push_back(entryOf(sp.get(*sub), cableIndex, s == Side::Right ? "right" : "left",
+                                    widgets::sideColor(s)));
+      }
+      if (!g.entries.empty()) snap.charts.push_back(std::move(g));
     }
-    if (!g.entries.empty()) snap.charts.push_back(std::move(g));
   }
   // Assisted vs biological: per assisted joint of the right leg, the demanded moment p·M_bio
   // and the moment the cable delivers T·m_z (N·m, distal axes).
@@ -250,10 +251,10 @@ void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
     const CableSubsystem& c = sub->subsystem;
     CurveGroup g;
     g.id = QString("cable.assist.%1").arg(jointName(c.joint));
-    g.title = QString("%1 R: demanded %2 % · M_bio vs cable T·m_z")
+    g.title = QString("%1 R: %2 % M_bio vs cable")
                   .arg(title(jointName(c.joint)))
                   .arg(100 * c.assistance, 0, 'g', 3);
-    g.yLabel = "moment (N·m)";
+    g.yLabel = "N·m";
     g.entries.push_back(entryOf(sub->demand, cableIndex, "demand", QColor(90, 90, 90)));
     g.entries.push_back(
         entryOf(sub->cableMoment[static_cast<std::size_t>(c.joint)][2], cableIndex, "cable",

@@ -89,7 +89,7 @@ void MainWindow::buildUi() {
       dock(tr("Anthropometry"), "AnthropometryDock", anthro_, Qt::LeftDockWidgetArea);
   splitDockWidget(subjDock, anthDock, Qt::Vertical);
   charts_ = new ChartsPanel(this);
-  QDockWidget* chartDock = dock(tr("Charts"), "ChartsDock", charts_, Qt::RightDockWidgetArea);
+  QDockWidget* chartDock = dock(tr("Charts — solid: selected subject · dashed + band: population mean ± SD"), "ChartsDock", charts_, Qt::RightDockWidgetArea);
   timeline_ = new Timeline(this);
   QDockWidget* timeDock = dock(tr("Timeline"), "TimelineDock", timeline_, Qt::BottomDockWidgetArea);
   timeDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);

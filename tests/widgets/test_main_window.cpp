@@ -119,18 +119,22 @@ TEST(MainWindow, OpensWithTheDefaultPopulationAndRendersABody) {
     const SubsystemResult* hip = snap->cables->find(Joint::Hip, Side::Right);
     ASSERT_TRUE(hip);
     EXPECT_GT(hip->tension.perSubject.col(col).maxCoeff(), 1.0);  // the hip cable pulls
-    seriesEqual("cable.tension", 0, hip->tension.perSubject.col(col), hip->tension.mean,
+    seriesEqual("cable.tension.hip", 0, hip->tension.perSubject.col(col), hip->tension.mean,
                 hip->tension.sd);
-    seriesEqual("cable.extension", 0, hip->extension.perSubject.col(col), hip->extension.mean,
+    seriesEqual("cable.extension.hip", 0, hip->extension.perSubject.col(col), hip->extension.mean,
                 hip->extension.sd);
     const CurveSet& arm = hip->momentArm[static_cast<std::size_t>(Joint::Hip)][2];
-    seriesEqual("cable.momentArm", 0, arm.perSubject.col(col), arm.mean, arm.sd);
-    seriesEqual("cable.motorTorque", 0, hip->motorTorque.perSubject.col(col),
+    seriesEqual("cable.momentArm.hip", 0, arm.perSubject.col(col), arm.mean, arm.sd);
+    seriesEqual("cable.motorTorque.hip", 0, hip->motorTorque.perSubject.col(col),
                 hip->motorTorque.mean, hip->motorTorque.sd);
     seriesEqual("cable.assist.hip", 0, hip->demand.perSubject.col(col), hip->demand.mean,
                 hip->demand.sd);
     const CurveSet& cm = hip->cableMoment[static_cast<std::size_t>(Joint::Hip)][2];
     seriesEqual("cable.assist.hip", 1, cm.perSubject.col(col), cm.mean, cm.sd);
+    const SubsystemResult* ankleL = snap->cables->find(Joint::Ankle, Side::Left);
+    ASSERT_TRUE(ankleL);
+    seriesEqual("cable.tension.ankle", 1, ankleL->tension.perSubject.col(col),
+                ankleL->tension.mean, ankleL->tension.sd);
     ++checkedCables;
   }
   EXPECT_GE(checkedMoments, 6);

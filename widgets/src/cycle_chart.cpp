@@ -119,6 +119,9 @@ void CycleChart::setSpec(const ChartSpec& spec) {
       d.subject->attachAxis(ax_);
       d.subject->attachAxis(ay_);
     }
+    // One legend entry per curve: the subject line carries the name; the mean (dashed) only
+    // when there is no subject line. What dashed / solid mean is said once by the panel.
+    if (d.mean && d.subject) c->legend()->markers(d.mean).value(0)->setVisible(false);
     drawn_.push_back(d);
   }
   if (lo > hi) {
@@ -304,6 +307,7 @@ CycleChart* ChartsPanel::chart(const QString& id) const {
 
 void ChartsPanel::setPlaceholder(const QString& text) {
   for (CycleChart* c : charts_) c->hide();
+  grid_->parentWidget()->setMinimumHeight(0);
   placeholder_->setText(text);
   placeholder_->show();
 }
@@ -321,6 +325,9 @@ void ChartsPanel::setCharts(const std::vector<ChartSpec>& specs) {
     charts_.push_back(c);
   }
   const int cols = 2;
+  const int rows = (static_cast<int>(specs.size()) + cols - 1) / cols;
+  // Readable charts: the grid is at least 215 px per row; the scroll area scrolls the rest.
+  grid_->parentWidget()->setMinimumHeight(rows * 215);
   for (std::size_t i = 0; i < specs.size(); ++i) {
     charts_[i]->setSpec(specs[i]);
     charts_[i]->setCursor(cursor_);

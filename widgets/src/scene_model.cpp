@@ -317,6 +317,7 @@ SceneModel::SceneModel(vtkRenderer* renderer) : d_(std::make_unique<Impl>()) {
   d_->bar->SetLookupTable(d_->lut);
   d_->bar->SetTitle("Tension (N)");
   d_->bar->SetNumberOfLabels(5);
+  d_->bar->SetLabelFormat("%.0f");
   d_->bar->SetOrientationToHorizontal();
   d_->bar->SetPosition(0.70, 0.02);
   d_->bar->SetWidth(0.28);

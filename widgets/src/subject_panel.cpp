@@ -93,6 +93,8 @@ AnthropometryView::AnthropometryView(QWidget* parent) : QWidget(parent) {
                                      tr("COM (% L)")});
   styleTable(table_);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  table_->setHorizontalHeaderLabels({tr("Segment"), tr("L (m)"), tr("m (kg)"), tr("COM (% L)")});
   lay->addWidget(table_);
   clear();
 }
