@@ -329,6 +329,21 @@ ComputeFunction makeEngineCompute() {
       const Trial raw = loadTrial(files);
       SubjectInfo info = raw.subject.value_or(SubjectInfo{});
       if (info.id.empty()) info.id = raw.name;
+      // Trial formats without subject data (TRC, MOT, C3D without metadata): the pipeline needs
+      // mass and height; an adult's nominal values are assumed and said so (moments per kg
+      // depend on them only through the segment parameters).
+      QStringList assumed;
+      if (!(info.mass > 0)) {
+        info.mass = 70.0;
+        assumed << QStringLiteral("mass 70 kg");
+      }
+      if (!(info.height > 0)) {
+        info.height = 1.70;
+        assumed << QStringLiteral("height 1.70 m");
+      }
+      if (!assumed.isEmpty())
+        snap->warnings << QStringLiteral("the trial has no subject data: ") + assumed.join(", ") +
+                              QStringLiteral(" assumed");
       SubjectOutcome o;
       o.subject = info;
       try {

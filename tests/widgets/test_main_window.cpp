@@ -11,6 +11,7 @@
 #include "synthetic_snapshot.hpp"
 
 #include "exo/cable.hpp"
+#include "exo/design.hpp"
 #include "exo/population.hpp"
 
 #include <QChart>
@@ -139,6 +140,35 @@ TEST(MainWindow, OpensWithTheDefaultPopulationAndRendersABody) {
   }
   EXPECT_GE(checkedMoments, 6);
   EXPECT_EQ(checkedCables, 2);
+}
+
+TEST(MainWindow, OpensTrcPlusMotTrialFilesAndADesignFile) {
+  // A design with other assistance levels, written by the engine, read back by --design.
+  Design d = defaultDesign();
+  d.name = "stronger hip";
+  d.subsystems[static_cast<std::size_t>(d.find(Joint::Hip, Side::Right))].assistance = 0.5;
+  QTemporaryDir dir;
+  const QString path = dir.filePath("stronger.json");
+  saveDesign(d, path.toStdString());
+  MainWindow w(makeEngineCompute());
+  w.show();
+  w.loadTrialFiles({QStringLiteral(EXO_SHARED_DATA "/opensim-rajagopal/motion_capture_walk.trc"),
+                    QStringLiteral(EXO_SHARED_DATA "/opensim-rajagopal/grf_walk.mot")},
+                   path);
+  ASSERT_TRUE(waitSettled(w, 120000)) << w.stateText().toStdString();
+  const SnapshotPtr snap = w.snapshot();
+  ASSERT_TRUE(snap);
+  ASSERT_EQ(w.subjects()->rowCount(), 1);
+  ASSERT_TRUE(snap->subjects[0].scene);
+  EXPECT_TRUE(snap->designName.contains("stronger hip"));
+  ASSERT_TRUE(snap->cables);
+  EXPECT_EQ(snap->cables->design, d);
+  // TRC carries no subject data: the assumption is stated.
+  EXPECT_TRUE(snap->warnings.join(" ").contains("no subject data"));
+  const SubsystemResult* hip = snap->cables->find(Joint::Hip, Side::Right);
+  ASSERT_TRUE(hip);
+  EXPECT_DOUBLE_EQ(hip->subsystem.assistance, 0.5);
+  EXPECT_EQ(snap->subjects[0].scene->cables.size(), d.subsystems.size());
 }
 
 TEST(MainWindow, ABadDesignFileGivesAClearMessage) {
