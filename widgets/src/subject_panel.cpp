@@ -35,8 +35,11 @@ SubjectPanel::SubjectPanel(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);
   lay->setContentsMargins(2, 2, 2, 2);
   table_ = new QTableWidget(0, 5, this);
-  table_->setHorizontalHeaderLabels({tr("Subject"), tr("Sex"), tr("Height (m)"), tr("Mass (kg)"),
-                                     tr("Warnings")});
+  // Short headers so that the five columns fit the dock; the tool tips spell them out.
+  table_->setHorizontalHeaderLabels({tr("Subject"), tr("Sex"), tr("H (m)"), tr("m (kg)"), tr("⚠")});
+  table_->horizontalHeaderItem(2)->setToolTip(tr("Height (m)"));
+  table_->horizontalHeaderItem(3)->setToolTip(tr("Mass (kg)"));
+  table_->horizontalHeaderItem(4)->setToolTip(tr("Import / processing warnings"));
   styleTable(table_);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
@@ -89,8 +92,6 @@ AnthropometryView::AnthropometryView(QWidget* parent) : QWidget(parent) {
   header_->setWordWrap(true);
   lay->addWidget(header_);
   table_ = new QTableWidget(0, 4, this);
-  table_->setHorizontalHeaderLabels({tr("Segment"), tr("Length (m)"), tr("Mass (kg)"),
-                                     tr("COM (% L)")});
   styleTable(table_);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
