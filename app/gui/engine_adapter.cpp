@@ -159,6 +159,8 @@ void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
                   .arg(title(jointName(j)),
                        j == Joint::Hip ? "flexor" : j == Joint::Knee ? "extensor" : "dorsiflexor");
     g.yLabel = "N·m/kg";
+    // Stride means: each leg over its own stride, not the displayed right stride.
+    g.xLabel = "% own stride (each leg)";
     for (Side s : {Side::Right, Side::Left}) {
       CurveGroup::Entry e;
       e.name = s == Side::Right ? "right" : "left";
@@ -235,6 +237,7 @@ void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
       g.id = QString("%1.%2").arg(sp.id, jointName(j));
       g.title = QString("%1 %2").arg(title(jointName(j)), sp.title);
       g.yLabel = sp.y;
+      g.xLabel = "% right stride";
       for (Side s : {Side::Right, Side::Left}) {
         const SubsystemResult* sub = cr.find(j, s);
         if (!sub || (sp.assistedOnly && sub->subsystem.assistance <= 0)) continue;
@@ -255,6 +258,7 @@ void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
                   .arg(title(jointName(c.joint)))
                   .arg(100 * c.assistance, 0, 'g', 3);
     g.yLabel = "N·m";
+    g.xLabel = "% right stride";
     g.entries.push_back(entryOf(sub->demand, cableIndex, "demand", QColor(90, 90, 90)));
     g.entries.push_back(
         entryOf(sub->cableMoment[static_cast<std::size_t>(c.joint)][2], cableIndex, "cable",

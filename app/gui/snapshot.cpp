@@ -10,6 +10,7 @@ std::vector<widgets::ChartSpec> chartSpecsFor(const PopulationSnapshot& s, int s
     spec.id = g.id;
     spec.title = g.title;
     spec.yLabel = g.yLabel;
+    spec.xLabel = g.xLabel;
     for (const CurveGroup::Entry& e : g.entries) {
       widgets::ChartCurve c;
       c.name = e.name;

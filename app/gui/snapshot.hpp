@@ -42,6 +42,7 @@ struct CurveGroup {
     std::vector<std::vector<double>> perSubject;  ///< index = subject; empty = not available
   };
   QString id, title, yLabel;
+  QString xLabel;  ///< empty = "% gait cycle"
   std::vector<Entry> entries;
 };
 

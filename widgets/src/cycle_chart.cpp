@@ -65,6 +65,7 @@ void CycleChart::setSpec(const ChartSpec& spec) {
   cursorSeries_ = nullptr;
   c->setTitle(spec.title);
   ay_->setTitleText(spec.yLabel);
+  ax_->setTitleText(spec.xLabel.isEmpty() ? QStringLiteral("% gait cycle") : spec.xLabel);
   double lo = 1e300, hi = -1e300;
   auto extend = [&](double v) {
     if (std::isfinite(v)) {

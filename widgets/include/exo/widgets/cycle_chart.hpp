@@ -38,6 +38,7 @@ struct ChartSpec {
   QString id;      ///< stable key ("moment.hip")
   QString title;   ///< "Hip flexion moment"
   QString yLabel;  ///< "N·m/kg"
+  QString xLabel;  ///< x-axis title; empty = "% gait cycle"
   std::vector<ChartCurve> curves;
 };
 
