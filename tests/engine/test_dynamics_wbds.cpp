@@ -55,8 +55,9 @@ struct Summary {
   }
 };
 
-Summary evaluate(const char* title,
-                 const std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>>& all) {
+Summary evaluate(
+    const char* title,
+    const std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>>& all) {
   Summary sum;
   std::printf("\n%s\n%-8s %-5s %-6s %-6s %-4s %7s %9s\n", title, "subject", "side", "stride",
               "joint", "axis", "r", "RMS");
@@ -123,7 +124,8 @@ TEST(WbdsValidation, MarkerDriven) {
   std::vector<std::pair<SubjectInfo, std::shared_ptr<const SubjectResult>>> all;
   for (const SubjectInfo& s : subjects()) {
     all.emplace_back(s, markerDriven(s));
-    for (const auto& w : all.back().second->warnings) std::printf("  [%s] %s\n", s.id.c_str(), w.c_str());
+    for (const auto& w : all.back().second->warnings)
+      std::printf("  [%s] %s\n", s.id.c_str(), w.c_str());
   }
   const Summary sum = evaluate("Marker-driven vs WBDS knt", all);
   EXPECT_EQ(sum.subjectZ.size(), 10u) << "every subject has at least one stride on a plate";
@@ -138,9 +140,9 @@ TEST(WbdsValidation, MarkerDriven) {
   EXPECT_LT(Summary::mean(sum.subjectRms[kHip][2]), 0.11);
   EXPECT_GT(Summary::mean(sum.subjectR[kKnee][2]), 0.82);
   EXPECT_LT(Summary::mean(sum.subjectRms[kKnee][2]), 0.13);
-  // ankle: measured 0.980 / 0.113 — level with the independent implementation, not better
-  EXPECT_GT(Summary::mean(sum.subjectR[kAnkle][2]), 0.975);
-  EXPECT_LT(Summary::mean(sum.subjectRms[kAnkle][2]), 0.12);
+  // measured: hip 0.974 / 0.093, knee 0.863 / 0.106, ankle 0.981 / 0.104 (ankle r margin thin)
+  EXPECT_GT(Summary::mean(sum.subjectR[kAnkle][2]), 0.978);
+  EXPECT_LT(Summary::mean(sum.subjectRms[kAnkle][2]), 0.11);
 }
 
 TEST(WbdsValidation, AngleDriven) {
