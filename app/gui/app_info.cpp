@@ -1,5 +1,7 @@
 #include "app_info.hpp"
 
 namespace exo::app {
-QString versionString() { return QStringLiteral(EXO_VERSION); }
+QString versionString() {
+  return QStringLiteral(EXO_VERSION);
+}
 }  // namespace exo::app

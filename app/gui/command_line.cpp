@@ -7,14 +7,16 @@ namespace exo::app {
 
 std::optional<Options> parseCommandLine(const QStringList& args, QString* error) {
   QCommandLineParser p;
-  p.setApplicationDescription("Exosuit Workbench: design cable-driven walking-assistance exosuits.");
+  p.setApplicationDescription(
+      "Exosuit Workbench: design cable-driven walking-assistance exosuits.");
   p.addHelpOption();
   const QCommandLineOption version("version", "Print the version and exit.");
   const QCommandLineOption population("population", "Population folder (WBDS layout).", "DIR");
   const QCommandLineOption design("design", "Design file.", "FILE");
-  const QCommandLineOption shot("screenshot", "Render the main window after loading, save PNG, exit.",
-                                "FILE");
-  const QCommandLineOption time("time", "Time in % of the stride for --screenshot.", "PERCENT", "0");
+  const QCommandLineOption shot("screenshot",
+                                "Render the main window after loading, save PNG, exit.", "FILE");
+  const QCommandLineOption time("time", "Time in % of the stride for --screenshot.", "PERCENT",
+                                "0");
   const QCommandLineOption size("size", "Window size for --screenshot.", "WxH", "1280x800");
   p.addOptions({version, population, design, shot, time, size});
   p.addPositionalArgument("trials", "Trial files to open (WBDS, TRC+MOT, C3D).", "[files...]");

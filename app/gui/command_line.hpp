@@ -13,11 +13,11 @@
 namespace exo::app {
 
 struct Options {
-  QString population;   ///< empty = the default population (data search order)
+  QString population;  ///< empty = the default population (data search order)
   QString design;
-  QStringList trials;   ///< positional: trial files to open instead of a population
+  QStringList trials;  ///< positional: trial files to open instead of a population
   QString screenshot;
-  double time = 0;      ///< % of the stride for --screenshot
+  double time = 0;  ///< % of the stride for --screenshot
   QSize size{1280, 800};
   bool version = false;
 };

@@ -105,8 +105,9 @@ SubjectResult translateSubject(const exo::SubjectResult& e, const QString& trial
   scene->kinematics = kin;
   const LegResult& right = e.leg(Side::Right);
   // The analysed window of the cable stage: the first used right stride, else the first one.
-  const Stride* st = right.hasStrides() ? &right.used.front().stride
-                                        : (right.strides.empty() ? nullptr : &right.strides.front());
+  const Stride* st = right.hasStrides()
+                         ? &right.used.front().stride
+                         : (right.strides.empty() ? nullptr : &right.strides.front());
   if (st) {
     scene->strideStartFrame = (st->start - kin->startTime) * kin->rate;
     scene->strideEndFrame = (st->end - kin->startTime) * kin->rate;
@@ -133,11 +134,11 @@ SubjectResult translateSubject(const exo::SubjectResult& e, const QString& trial
     for (std::size_t k = 0; k < 4; ++k) sp.corners[k] = p.corners[k];
     scene->plates.push_back(sp);
   }
-  scene->label = QString("%1 · %2%3")
-                     .arg(QString::fromStdString(e.subject.id), trial,
-                          st ? (st->stanceOnPlate ? " · right stride, stance on plate"
-                                                  : " · right stride")
-                             : "");
+  scene->label =
+      QString("%1 · %2%3")
+          .arg(QString::fromStdString(e.subject.id), trial,
+               st ? (st->stanceOnPlate ? " · right stride, stance on plate" : " · right stride")
+                  : "");
   r.segments = segmentRows(*kin, e.body);
   r.scene = scene;
   return r;
@@ -156,8 +157,9 @@ void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
     CurveGroup g;
     g.id = QString("moment.%1").arg(jointName(j));
     g.title = QString("%1 moment (+ %2)")
-                  .arg(title(jointName(j)),
-                       j == Joint::Hip ? "flexor" : j == Joint::Knee ? "extensor" : "dorsiflexor");
+                  .arg(title(jointName(j)), j == Joint::Hip    ? "flexor"
+                                            : j == Joint::Knee ? "extensor"
+                                                               : "dorsiflexor");
     g.yLabel = "N·m/kg";
     // Stride means: each leg over its own stride, not the displayed right stride.
     g.xLabel = "% own stride (each leg)";
@@ -172,8 +174,10 @@ void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
       }
       for (const exo::SubjectResult* r : shown) {
         const LegResult& leg = r->leg(s);
-        if (!leg.hasStrides() || leg.meanMoment(j).mean.cols() < 3) e.perSubject.emplace_back();
-        else e.perSubject.push_back(column(leg.meanMoment(j).mean, 2));
+        if (!leg.hasStrides() || leg.meanMoment(j).mean.cols() < 3)
+          e.perSubject.emplace_back();
+        else
+          e.perSubject.push_back(column(leg.meanMoment(j).mean, 2));
       }
       g.entries.push_back(std::move(e));
     }
@@ -183,11 +187,11 @@ void addMomentCharts(PopulationSnapshot& snap, const PopulationResult& pop,
 
 QColor subsystemColor(const CableSubsystem& c) {
   // Hue by joint, shade by side (right darker / left lighter).
-  QColor base = c.joint == Joint::Hip ? QColor(31, 119, 180)
-                : c.joint == Joint::Knee ? QColor(44, 160, 44) : QColor(214, 39, 40);
+  QColor base = c.joint == Joint::Hip    ? QColor(31, 119, 180)
+                : c.joint == Joint::Knee ? QColor(44, 160, 44)
+                                         : QColor(214, 39, 40);
   return c.side == Side::Right ? base : base.lighter(150);
 }
-
 
 /// One chart entry from an engine CurveSet: mean, SD and each shown subject's column
 /// (`cableIndex[i]` = column of shown subject i in the cable population, -1 = none).
@@ -199,8 +203,10 @@ CurveGroup::Entry entryOf(const CurveSet& cs, const std::vector<int>& cableIndex
   e.mean = vec(cs.mean);
   e.sd = vec(cs.sd);
   for (int k : cableIndex) {
-    if (k < 0) e.perSubject.emplace_back();
-    else e.perSubject.push_back(column(cs.perSubject, k));
+    if (k < 0)
+      e.perSubject.emplace_back();
+    else
+      e.perSubject.push_back(column(cs.perSubject, k));
   }
   return e;
 }
@@ -260,9 +266,8 @@ void addCableCharts(PopulationSnapshot& snap, const CableResult& cr,
     g.yLabel = "N·m";
     g.xLabel = "% right stride";
     g.entries.push_back(entryOf(sub->demand, cableIndex, "demand", QColor(90, 90, 90)));
-    g.entries.push_back(
-        entryOf(sub->cableMoment[static_cast<std::size_t>(c.joint)][2], cableIndex, "cable",
-                subsystemColor(c)));
+    g.entries.push_back(entryOf(sub->cableMoment[static_cast<std::size_t>(c.joint)][2], cableIndex,
+                                "cable", subsystemColor(c)));
     snap.charts.push_back(std::move(g));
   }
 }
@@ -292,8 +297,8 @@ ComputeFunction makeEngineCompute() {
         throw std::runtime_error("cannot use design file " + req.designFile.toStdString() + ": " +
                                  e.what());
       }
-      snap->designName = QString::fromStdString(design.name) + " (" +
-                         QFileInfo(req.designFile).fileName() + ")";
+      snap->designName =
+          QString::fromStdString(design.name) + " (" + QFileInfo(req.designFile).fileName() + ")";
     }
 
     PopulationResult pop;
@@ -311,8 +316,10 @@ ComputeFunction makeEngineCompute() {
       const int n = static_cast<int>(all.subjects.size());
       for (int i0 = 0; i0 < n; i0 += chunk) {
         cancel.check();
-        progress(static_cast<double>(i0) / n,
-                 QString("Computing subjects %1–%2 of %3…").arg(i0 + 1).arg(std::min(n, i0 + chunk)).arg(n));
+        progress(static_cast<double>(i0) / n, QString("Computing subjects %1–%2 of %3…")
+                                                  .arg(i0 + 1)
+                                                  .arg(std::min(n, i0 + chunk))
+                                                  .arg(n));
         Population part;
         part.folder = all.folder;
         for (int i = i0; i < std::min(n, i0 + chunk); ++i)

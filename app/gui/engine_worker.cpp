@@ -89,8 +89,8 @@ void EngineClient::start(const EngineRequest& r) {
   running_ = r.id;
   ++started_;
   emit busyChanged(true);
-  QMetaObject::invokeMethod(worker_, "run", Qt::QueuedConnection,
-                            Q_ARG(exo::app::EngineRequest, r), Q_ARG(exo::app::CancelToken, token_));
+  QMetaObject::invokeMethod(worker_, "run", Qt::QueuedConnection, Q_ARG(exo::app::EngineRequest, r),
+                            Q_ARG(exo::app::CancelToken, token_));
 }
 
 void EngineClient::cancel() {

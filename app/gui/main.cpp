@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   w.show();
   QString population = opts->population;
   if (population.isEmpty() && opts->trials.isEmpty()) {
-    const auto found = exo::findDefaultPopulation(QCoreApplication::applicationFilePath().toStdString());
+    const auto found =
+        exo::findDefaultPopulation(QCoreApplication::applicationFilePath().toStdString());
     if (found) population = QString::fromStdString(*found);
   }
   bool started = false;
@@ -78,8 +79,10 @@ int main(int argc, char** argv) {
         QApplication::exit(saved ? (ok ? 0 : 2) : 1);
       });
     };
-    if (started) QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, shoot);
-    else QTimer::singleShot(0, &w, [shoot] { shoot(false); });
+    if (started)
+      QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, shoot);
+    else
+      QTimer::singleShot(0, &w, [shoot] { shoot(false); });
   }
   return QApplication::exec();
 }

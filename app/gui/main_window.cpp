@@ -7,8 +7,8 @@
 #include "exo/widgets/timeline.hpp"
 #include "exo/widgets/vtk_view.hpp"
 
-#include <QAction>
 #include <vtkRenderer.h>
+#include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -46,13 +46,17 @@ MainWindow::MainWindow(ComputeFunction compute, QWidget* parent) : QMainWindow(p
     if (busy) progress_->setValue(0);
   });
   connect(engine_, &EngineClient::failed, this, [this](const QString& m) {
-    if (!snapshot_) showEmptyState(tr("No population loaded: %1").arg(m));
-    else status_->setText(tr("Computation failed: %1").arg(m));
+    if (!snapshot_)
+      showEmptyState(tr("No population loaded: %1").arg(m));
+    else
+      status_->setText(tr("Computation failed: %1").arg(m));
     if (!engine_->busy()) emit populationSettled(snapshot_ != nullptr);
   });
   connect(engine_, &EngineClient::cancelled, this, [this] {
-    if (!snapshot_) showEmptyState(tr("No population loaded (loading cancelled)."));
-    else status_->setText(tr("Computation cancelled."));
+    if (!snapshot_)
+      showEmptyState(tr("No population loaded (loading cancelled)."));
+    else
+      status_->setText(tr("Computation cancelled."));
     if (!engine_->busy()) emit populationSettled(snapshot_ != nullptr);
   });
   QSettings settings;
@@ -89,7 +93,9 @@ void MainWindow::buildUi() {
       dock(tr("Anthropometry"), "AnthropometryDock", anthro_, Qt::LeftDockWidgetArea);
   splitDockWidget(subjDock, anthDock, Qt::Vertical);
   charts_ = new ChartsPanel(this);
-  QDockWidget* chartDock = dock(tr("Charts — solid: selected subject · dashed + band: population mean ± SD"), "ChartsDock", charts_, Qt::RightDockWidgetArea);
+  QDockWidget* chartDock =
+      dock(tr("Charts — solid: selected subject · dashed + band: population mean ± SD"),
+           "ChartsDock", charts_, Qt::RightDockWidgetArea);
   timeline_ = new Timeline(this);
   QDockWidget* timeDock = dock(tr("Timeline"), "TimelineDock", timeline_, Qt::BottomDockWidgetArea);
   timeDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -134,9 +140,9 @@ void MainWindow::buildMenus() {
   tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* openPop = file->addAction(style()->standardIcon(QStyle::SP_DirOpenIcon),
-                                     tr("Open &Population…"), this,
-                                     &MainWindow::openPopulationDialog);
+  QAction* openPop =
+      file->addAction(style()->standardIcon(QStyle::SP_DirOpenIcon), tr("Open &Population…"), this,
+                      &MainWindow::openPopulationDialog);
   openPop->setShortcut(QKeySequence::Open);
   file->addAction(style()->standardIcon(QStyle::SP_FileIcon), tr("Open &Trial Files…"),
                   QKeySequence(tr("Ctrl+Shift+O")), this, &MainWindow::openTrialsDialog);
@@ -160,10 +166,11 @@ void MainWindow::buildMenus() {
                  {"Frontal", "2", CameraPreset::Frontal},
                  {"3/4", "3", CameraPreset::ThreeQuarter}};
   for (const auto& p : presets) {
-    QAction* a = viewMenu->addAction(tr("%1 View").arg(tr(p.name)), this, [this, preset = p.preset] {
-      scene_->applyCamera(preset);
-      view_->requestRender();
-    });
+    QAction* a =
+        viewMenu->addAction(tr("%1 View").arg(tr(p.name)), this, [this, preset = p.preset] {
+          scene_->applyCamera(preset);
+          view_->requestRender();
+        });
     a->setShortcut(QKeySequence(QString::fromLatin1(p.key)));
     a->setToolTip(tr("Camera: %1 (%2)").arg(tr(p.name), QString::fromLatin1(p.key)));
     tb->addAction(a);
@@ -203,8 +210,8 @@ void MainWindow::buildMenus() {
 
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   tb->addSeparator();
-  QAction* playAct = play->addAction(style()->standardIcon(QStyle::SP_MediaPlay), tr("&Play / Pause"),
-                                     timeline_, &Timeline::togglePlay);
+  QAction* playAct = play->addAction(style()->standardIcon(QStyle::SP_MediaPlay),
+                                     tr("&Play / Pause"), timeline_, &Timeline::togglePlay);
   playAct->setShortcut(QKeySequence(Qt::Key_Space));
   tb->addAction(playAct);
   play->addAction(tr("Step &Forward"), QKeySequence(Qt::Key_Right), timeline_,
@@ -248,7 +255,9 @@ void MainWindow::loadTrialFiles(const QStringList& files, const QString& designF
   if (!files.isEmpty()) addRecent(files.front());
 }
 
-int MainWindow::currentSubject() const { return subjects_->current(); }
+int MainWindow::currentSubject() const {
+  return subjects_->current();
+}
 
 void MainWindow::selectSubject(int index) {
   if (!snapshot_ || index < 0 || index >= static_cast<int>(snapshot_->subjects.size())) return;
@@ -259,9 +268,10 @@ void MainWindow::selectSubject(int index) {
   timeline_->setStrideDuration(s.strideSeconds);
   anthro_->setSubject(s.row, s.segments);
   if (snapshot_->charts.empty()) {
-    charts_->setPlaceholder(tr("No chart data in this build: the joint-moment, cable and motor "
-                               "charts appear once the engine's dynamics and cable stages are "
-                               "available."));
+    charts_->setPlaceholder(
+        tr("No chart data in this build: the joint-moment, cable and motor "
+           "charts appear once the engine's dynamics and cable stages are "
+           "available."));
   } else {
     charts_->setCharts(chartSpecsFor(*snapshot_, index));
     charts_->setCursor(timeline_->time());
@@ -300,14 +310,17 @@ void MainWindow::showEmptyState(const QString& why) {
   scene_->setInput(nullptr);
   subjects_->setSubjects({});
   anthro_->clear();
-  charts_->setPlaceholder(tr("No population loaded.\n\n%1\n\nFile ▸ Open Population… loads a "
-                             "folder of WBDS trials; File ▸ Open Trial Files… loads WBDS, "
-                             "TRC+MOT (+ .forces / external loads .xml), C3D, CSV or Winter 2D trials.")
-                              .arg(why));
+  charts_->setPlaceholder(
+      tr("No population loaded.\n\n%1\n\nFile ▸ Open Population… loads a "
+         "folder of WBDS trials; File ▸ Open Trial Files… loads WBDS, "
+         "TRC+MOT (+ .forces / external loads .xml), C3D, CSV or Winter 2D trials.")
+          .arg(why));
   view_->requestRender();
 }
 
-QString MainWindow::stateText() const { return status_->text(); }
+QString MainWindow::stateText() const {
+  return status_->text();
+}
 
 void MainWindow::setTime(double percent) {
   scene_->setTime(percent);
@@ -330,8 +343,10 @@ void MainWindow::rebuildRecentMenu() {
   const QStringList recent = QSettings().value("recent/files").toStringList();
   for (const QString& p : recent) {
     recentMenu_->addAction(QDir::toNativeSeparators(p), this, [this, p] {
-      if (QFileInfo(p).isDir()) loadPopulation(p, design_);
-      else loadTrialFiles({p}, design_);
+      if (QFileInfo(p).isDir())
+        loadPopulation(p, design_);
+      else
+        loadTrialFiles({p}, design_);
     });
   }
   recentMenu_->setEnabled(!recent.isEmpty());

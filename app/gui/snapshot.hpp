@@ -48,8 +48,8 @@ struct CurveGroup {
 
 struct PopulationSnapshot {
   quint64 requestId = 0;
-  QString source;       ///< folder or files loaded
-  QString designName;   ///< design file, or "default design"
+  QString source;      ///< folder or files loaded
+  QString designName;  ///< design file, or "default design"
   std::vector<SubjectResult> subjects;
   std::vector<CurveGroup> charts;
   QStringList warnings;

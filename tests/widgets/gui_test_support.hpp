@@ -3,12 +3,12 @@
 // surface format, and image comparison for framebuffer grabs.
 #include "exo/widgets/vtk_view.hpp"
 
+#include <gtest/gtest.h>
 #include <QApplication>
 #include <QImage>
 #include <QRect>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -49,7 +49,8 @@ inline double changedFraction(const QImage& a, const QImage& b, int tol = 24, QR
     const QRgb* pa = reinterpret_cast<const QRgb*>(x.constScanLine(r));
     const QRgb* pb = reinterpret_cast<const QRgb*>(y.constScanLine(r));
     for (int c = roi.left(); c <= roi.right(); ++c, ++n) {
-      if (std::abs(qRed(pa[c]) - qRed(pb[c])) > tol || std::abs(qGreen(pa[c]) - qGreen(pb[c])) > tol ||
+      if (std::abs(qRed(pa[c]) - qRed(pb[c])) > tol ||
+          std::abs(qGreen(pa[c]) - qGreen(pb[c])) > tol ||
           std::abs(qBlue(pa[c]) - qBlue(pb[c])) > tol)
         ++changed;
     }
@@ -66,12 +67,12 @@ inline QString artifactPath(const QString& name) {
 }  // namespace exo::guitest
 
 /// main() for GUI test programs: QApplication (xcb under Xvfb) + GoogleTest.
-#define EXO_GUI_TEST_MAIN()                                                    \
-  int main(int argc, char** argv) {                                            \
-    QSurfaceFormat::setDefaultFormat(exo::widgets::VtkView::defaultFormat());  \
-    QStandardPaths::setTestModeEnabled(true);                                  \
-    QApplication app(argc, argv);                                              \
-    QApplication::setOrganizationName("ExosuitWorkbenchTests");                \
-    ::testing::InitGoogleTest(&argc, argv);                                    \
-    return RUN_ALL_TESTS();                                                    \
+#define EXO_GUI_TEST_MAIN()                                                   \
+  int main(int argc, char** argv) {                                           \
+    QSurfaceFormat::setDefaultFormat(exo::widgets::VtkView::defaultFormat()); \
+    QStandardPaths::setTestModeEnabled(true);                                 \
+    QApplication app(argc, argv);                                             \
+    QApplication::setOrganizationName("ExosuitWorkbenchTests");               \
+    ::testing::InitGoogleTest(&argc, argv);                                   \
+    return RUN_ALL_TESTS();                                                   \
   }

@@ -12,14 +12,15 @@
 namespace exo::guitest {
 
 struct SyntheticGait {
-  double rate = 100;       // Hz
-  double strideTime = 1.1; // s
-  double speed = 1.2;      // m/s
+  double rate = 100;        // Hz
+  double strideTime = 1.1;  // s
+  double speed = 1.2;       // m/s
   int strides = 2;
   double thigh = 0.42, shank = 0.41, foot = 0.25, pelvisWidth = 0.25, legSpread = 0.09;
 };
 
-/// Sagittal angles in rad at cycle phase p in [0, 1): hip flexion, knee flexion, ankle dorsiflexion.
+/// Sagittal angles in rad at cycle phase p in [0, 1): hip flexion, knee flexion, ankle
+/// dorsiflexion.
 inline Eigen::Vector3d syntheticAngles(double p) {
   const double d = std::numbers::pi / 180;
   auto g = [](double x, double c, double w) {

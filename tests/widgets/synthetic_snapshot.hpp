@@ -3,9 +3,9 @@
 // ComputeFunction returning it (optionally slowly, polling the cancel token), so the main
 // window can be tested independently of the engine's progress.
 #include "engine_worker.hpp"
+#include "exo/gait.hpp"
 #include "snapshot.hpp"
 #include "synthetic_gait.hpp"
-#include "exo/gait.hpp"
 
 #include <QThread>
 
@@ -28,7 +28,8 @@ inline std::vector<double> analyticCurve(int chart, int entry, int subject) {
   return v;
 }
 
-inline app::SnapshotPtr makeSyntheticSnapshot(int subjects = 3, const QString& source = "synthetic") {
+inline app::SnapshotPtr makeSyntheticSnapshot(int subjects = 3,
+                                              const QString& source = "synthetic") {
   auto snap = std::make_shared<app::PopulationSnapshot>();
   snap->source = source;
   snap->designName = "default design";
@@ -98,7 +99,8 @@ struct SlowCompute {
           cancel.check();
         }
         progress(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                         .count() / std::max(1, delay),
+                         .count() /
+                     std::max(1, delay),
                  "working");
         QThread::msleep(2);
       }

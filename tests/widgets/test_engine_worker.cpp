@@ -70,9 +70,10 @@ TEST(EngineWorker, CancelStopsTheComputationAndDropsThePendingRequest) {
 }
 
 TEST(EngineWorker, FailuresAreReportedWithTheirMessage) {
-  EngineClient client([](const EngineRequest&, const ProgressFn&, const CancelToken&) -> SnapshotPtr {
-    throw std::runtime_error("bad trial file x.txt, line 3");
-  });
+  EngineClient client(
+      [](const EngineRequest&, const ProgressFn&, const CancelToken&) -> SnapshotPtr {
+        throw std::runtime_error("bad trial file x.txt, line 3");
+      });
   QSignalSpy failed(&client, &EngineClient::failed);
   client.post({});
   QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 4000);

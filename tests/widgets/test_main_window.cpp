@@ -134,8 +134,8 @@ TEST(MainWindow, OpensWithTheDefaultPopulationAndRendersABody) {
     seriesEqual("cable.assist.hip", 1, cm.perSubject.col(col), cm.mean, cm.sd);
     const SubsystemResult* ankleL = snap->cables->find(Joint::Ankle, Side::Left);
     ASSERT_TRUE(ankleL);
-    seriesEqual("cable.tension.ankle", 1, ankleL->tension.perSubject.col(col),
-                ankleL->tension.mean, ankleL->tension.sd);
+    seriesEqual("cable.tension.ankle", 1, ankleL->tension.perSubject.col(col), ankleL->tension.mean,
+                ankleL->tension.sd);
     ++checkedCables;
   }
   EXPECT_GE(checkedMoments, 6);
@@ -252,7 +252,8 @@ TEST(MainWindow, ChartsExportCsvPngAndSvg) {
   auto w = syntheticWindow();
   QTemporaryDir dir;
   widgets::CycleChart* c = w->charts()->chart(0);
-  const QString csv = dir.filePath("c.csv"), png = dir.filePath("c.png"), svg = dir.filePath("c.svg");
+  const QString csv = dir.filePath("c.csv"), png = dir.filePath("c.png"),
+                svg = dir.filePath("c.svg");
   ASSERT_TRUE(c->exportCsv(csv));
   ASSERT_TRUE(c->exportPng(png));
   ASSERT_TRUE(c->exportSvg(svg));

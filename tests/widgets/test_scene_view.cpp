@@ -5,10 +5,10 @@
 #include "gui_test_support.hpp"
 #include "synthetic_gait.hpp"
 
-#include <QDir>
-#include <QTest>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <QDir>
+#include <QTest>
 
 using namespace exo;
 using namespace exo::widgets;
@@ -120,7 +120,8 @@ TEST_F(SceneViewTest, BodyRendersAndDiffersFromEmptyScene) {
   EXPECT_LT(b[3] - b[2], 2.0);
   EXPECT_LT(b[2], 0.1);
   // Against the checked-in baseline (regenerate with EXO_UPDATE_BASELINES=1).
-  const QString baseline = QStringLiteral(EXO_SOURCE_DIR "/tests/widgets/baselines/scene_sagittal.png");
+  const QString baseline =
+      QStringLiteral(EXO_SOURCE_DIR "/tests/widgets/baselines/scene_sagittal.png");
   if (std::getenv("EXO_UPDATE_BASELINES")) {
     QDir().mkpath(QFileInfo(baseline).path());
     body.save(baseline);

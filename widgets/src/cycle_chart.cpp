@@ -14,9 +14,9 @@
 #include <QMenu>
 #include <QPainter>
 #include <QScrollArea>
-#include <QVBoxLayout>
 #include <QSvgGenerator>
 #include <QTextStream>
+#include <QVBoxLayout>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -182,8 +182,8 @@ double CycleChart::percentAt(QPoint pos) const {
 }
 
 void CycleChart::mousePressEvent(QMouseEvent* e) {
-  if (e->button() == Qt::LeftButton && chart()->plotArea().contains(
-                                           chart()->mapFromScene(mapToScene(e->pos())))) {
+  if (e->button() == Qt::LeftButton &&
+      chart()->plotArea().contains(chart()->mapFromScene(mapToScene(e->pos())))) {
     emit timeClicked(percentAt(e->pos()));
     e->accept();
     return;
@@ -204,8 +204,8 @@ void CycleChart::contextMenuEvent(QContextMenuEvent* e) {
   QMenu menu(this);
   const QString base = spec_.id.isEmpty() ? QStringLiteral("chart") : spec_.id;
   menu.addAction(tr("Export CSV…"), this, [this, base] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Export CSV"), base + ".csv",
-                                                   tr("CSV (*.csv)"));
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Export CSV"), base + ".csv", tr("CSV (*.csv)"));
     if (!p.isEmpty()) exportCsv(p);
   });
   menu.addAction(tr("Export PNG…"), this, [this, base] {

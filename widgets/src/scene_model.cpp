@@ -1,8 +1,5 @@
 #include "exo/widgets/scene_model.hpp"
 
-#include <QFile>
-#include <Eigen/Geometry>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <vtkActor.h>
@@ -29,6 +26,9 @@
 #include <vtkTransform.h>
 #include <vtkTransformPolyDataFilter.h>
 #include <vtkTubeFilter.h>
+#include <Eigen/Geometry>
+#include <QFile>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -55,7 +55,8 @@ namespace {
 /// (all meshes of the file merged; triangles with per-vertex normals).
 vtkSmartPointer<vtkPolyData> loadMeshResource(const QString& path) {
   QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) throw std::runtime_error("cannot open mesh " + path.toStdString());
+  if (!f.open(QIODevice::ReadOnly))
+    throw std::runtime_error("cannot open mesh " + path.toStdString());
   const QByteArray bytes = f.readAll();
   Assimp::Importer importer;
   const std::string hint = path.section('.', -1).toStdString();
@@ -403,7 +404,8 @@ void SceneModel::setInput(std::shared_ptr<const SceneInput> input) {
     auto pts = vtkSmartPointer<vtkPoints>::New();
     auto polys = vtkSmartPointer<vtkCellArray>::New();
     // thin slab: top face raised 4 mm above the floor
-    for (const Vec3& c : pl.corners) pts->InsertNextPoint(c.x(), std::max(c.y(), 0.0) + 0.004, c.z());
+    for (const Vec3& c : pl.corners)
+      pts->InsertNextPoint(c.x(), std::max(c.y(), 0.0) + 0.004, c.z());
     const vtkIdType quad[4] = {0, 1, 2, 3};
     polys->InsertNextCell(4, quad);
     auto pd = vtkSmartPointer<vtkPolyData>::New();
@@ -418,7 +420,8 @@ void SceneModel::setInput(std::shared_ptr<const SceneInput> input) {
   }
   for (const SceneForce& f : input_->forces) {
     Impl::Arrow a;
-    a.actor = makeActor(d_->arrowPd, f.side == Side::Right ? QColor(30, 140, 90) : QColor(190, 130, 20));
+    a.actor =
+        makeActor(d_->arrowPd, f.side == Side::Right ? QColor(30, 140, 90) : QColor(190, 130, 20));
     a.xf = vtkSmartPointer<vtkTransform>::New();
     a.actor->SetUserTransform(a.xf);
     a.actor->SetVisibility(false);
@@ -460,7 +463,8 @@ void SceneModel::setInput(std::shared_ptr<const SceneInput> input) {
     cab.tube->SetVisibility(d_->cablesVisible);
     d_->ren->AddActor(cab.tube);
     for (int i = 0; i < np; ++i) {
-      QColor hc = i == 0 ? QColor(40, 44, 52) : (i == np - 1 ? QColor(240, 160, 30) : QColor(250, 250, 250));
+      QColor hc = i == 0 ? QColor(40, 44, 52)
+                         : (i == np - 1 ? QColor(240, 160, 30) : QColor(250, 250, 250));
       auto h = makeActor(d_->spherePd, hc);
       h->SetVisibility(d_->cablesVisible);
       d_->ren->AddActor(h);
@@ -502,7 +506,8 @@ void SceneModel::setTime(double percent) {
     const Vec3 F = interpRow(f.force, frame);
     const Vec3 cop = interpRow(f.cop, frame);
     const double mag = F.norm();
-    const bool on = d_->forcesVisible && std::isfinite(mag) && mag >= f.threshold && cop.allFinite();
+    const bool on =
+        d_->forcesVisible && std::isfinite(mag) && mag >= f.threshold && cop.allFinite();
     d_->arrows[a].actor->SetVisibility(on);
     if (!on) continue;
     // vtkArrowSource points along +X with unit length: map X → F/|F|, scale 1 m per 1000 N.
@@ -538,9 +543,15 @@ void SceneModel::applyCamera(CameraPreset preset) {
   const Vec3 f = d_->focus;
   Vec3 dir(0.75, 0.35, 0.85);
   switch (preset) {
-    case CameraPreset::Sagittal: dir = Vec3(0, 0.05, 1); break;      // from the right side
-    case CameraPreset::Frontal: dir = Vec3(1, 0.08, 0); break;       // from the front
-    case CameraPreset::ThreeQuarter: dir = Vec3(0.75, 0.35, 0.85); break;
+    case CameraPreset::Sagittal:
+      dir = Vec3(0, 0.05, 1);
+      break;  // from the right side
+    case CameraPreset::Frontal:
+      dir = Vec3(1, 0.08, 0);
+      break;  // from the front
+    case CameraPreset::ThreeQuarter:
+      dir = Vec3(0.75, 0.35, 0.85);
+      break;
   }
   dir.normalize();
   const double dist = 4.6;

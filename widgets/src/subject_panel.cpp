@@ -10,7 +10,9 @@
 namespace exo::widgets {
 
 namespace {
-QString sexText(Sex s) { return s == Sex::Female ? "F" : s == Sex::Male ? "M" : "–"; }
+QString sexText(Sex s) {
+  return s == Sex::Female ? "F" : s == Sex::Male ? "M" : "–";
+}
 QString num(double v, int decimals) {
   return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
 }
@@ -47,10 +49,9 @@ SubjectPanel::SubjectPanel(QWidget* parent) : QWidget(parent) {
   summary_ = new QLabel(this);
   summary_->setStyleSheet("color: #5a6270;");
   lay->addWidget(summary_);
-  connect(table_, &QTableWidget::currentCellChanged, this,
-          [this](int row, int, int prev, int) {
-            if (row >= 0 && row != prev) emit subjectSelected(row);
-          });
+  connect(table_, &QTableWidget::currentCellChanged, this, [this](int row, int, int prev, int) {
+    if (row >= 0 && row != prev) emit subjectSelected(row);
+  });
 }
 
 void SubjectPanel::setSubjects(const std::vector<SubjectRow>& rows) {
@@ -59,7 +60,8 @@ void SubjectPanel::setSubjects(const std::vector<SubjectRow>& rows) {
   int warned = 0;
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const SubjectRow& s = rows[static_cast<std::size_t>(r)];
-    table_->setItem(r, 0, item(QString::fromStdString(s.info.id), Qt::AlignLeft | Qt::AlignVCenter));
+    table_->setItem(r, 0,
+                    item(QString::fromStdString(s.info.id), Qt::AlignLeft | Qt::AlignVCenter));
     table_->setItem(r, 1, item(sexText(s.info.sex), Qt::AlignCenter));
     table_->setItem(r, 2, item(num(s.info.height, 2)));
     table_->setItem(r, 3, item(num(s.info.mass, 1)));
@@ -76,14 +78,21 @@ void SubjectPanel::setSubjects(const std::vector<SubjectRow>& rows) {
     }
     table_->setItem(r, 4, w);
   }
-  summary_->setText(rows.empty() ? tr("No population loaded")
-                                 : tr("%1 subjects, %2 with warnings").arg(rows.size()).arg(warned));
+  summary_->setText(rows.empty()
+                        ? tr("No population loaded")
+                        : tr("%1 subjects, %2 with warnings").arg(rows.size()).arg(warned));
   if (!rows.empty() && table_->currentRow() < 0) table_->setCurrentCell(0, 0);
 }
 
-int SubjectPanel::rowCount() const { return table_->rowCount(); }
-int SubjectPanel::current() const { return table_->currentRow(); }
-void SubjectPanel::setCurrent(int row) { table_->setCurrentCell(row, 0); }
+int SubjectPanel::rowCount() const {
+  return table_->rowCount();
+}
+int SubjectPanel::current() const {
+  return table_->currentRow();
+}
+void SubjectPanel::setCurrent(int row) {
+  table_->setCurrentCell(row, 0);
+}
 
 AnthropometryView::AnthropometryView(QWidget* parent) : QWidget(parent) {
   auto* lay = new QVBoxLayout(this);

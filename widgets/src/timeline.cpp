@@ -75,9 +75,13 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent), clock_(new QElapsedTimer)
   syncControls();
 }
 
-Timeline::~Timeline() { delete clock_; }
+Timeline::~Timeline() {
+  delete clock_;
+}
 
-bool Timeline::isPlaying() const { return timer_->isActive(); }
+bool Timeline::isPlaying() const {
+  return timer_->isActive();
+}
 
 void Timeline::setStrideDuration(double seconds) {
   if (seconds > 0 && std::isfinite(seconds)) strideSeconds_ = seconds;
@@ -107,7 +111,9 @@ void Timeline::pause() {
   emit playingChanged(false);
 }
 
-void Timeline::togglePlay() { isPlaying() ? pause() : play(); }
+void Timeline::togglePlay() {
+  isPlaying() ? pause() : play();
+}
 
 void Timeline::step(int samples) {
   pause();
@@ -124,7 +130,7 @@ void Timeline::tick() {
   const double dt = static_cast<double>(clock_->restart()) * 1e-3;
   double p = percent_ + 100.0 * dt * speed_ / strideSeconds_;
   if (p > 100.0) p = std::fmod(p, 100.0);  // loop the stride
-  percent_ = -1;                            // force the emit even at equal values
+  percent_ = -1;                           // force the emit even at equal values
   setTime(p);
 }
 

@@ -2,12 +2,6 @@
 
 #include "vtk_blit.hpp"
 
-#include <QElapsedTimer>
-#include <QKeyEvent>
-#include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QSurfaceFormat>
-#include <QWheelEvent>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -15,6 +9,12 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
 
 namespace exo::widgets {
 
@@ -71,9 +71,15 @@ VtkView::~VtkView() {
   interactor_->RemoveAllObservers();
 }
 
-vtkRenderer* VtkView::renderer() const { return renderer_; }
-vtkGenericOpenGLRenderWindow* VtkView::renderWindow() const { return window_; }
-vtkGenericRenderWindowInteractor* VtkView::interactor() const { return interactor_; }
+vtkRenderer* VtkView::renderer() const {
+  return renderer_;
+}
+vtkGenericOpenGLRenderWindow* VtkView::renderWindow() const {
+  return window_;
+}
+vtkGenericRenderWindowInteractor* VtkView::interactor() const {
+  return interactor_;
+}
 
 void VtkView::handleVtkEvent(unsigned long id, void* callData) {
   switch (id) {
@@ -136,10 +142,9 @@ void VtkView::paintGL() {
 
 void VtkView::setEventPosition(const QPointF& p, Qt::KeyboardModifiers mods, int repeat) {
   const double dpr = devicePixelRatioF();
-  interactor_->SetEventInformationFlipY(static_cast<int>(p.x() * dpr),
-                                        static_cast<int>(p.y() * dpr),
-                                        (mods & Qt::ControlModifier) ? 1 : 0,
-                                        (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
+  interactor_->SetEventInformationFlipY(
+      static_cast<int>(p.x() * dpr), static_cast<int>(p.y() * dpr),
+      (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
   interactor_->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
 }
 
@@ -148,10 +153,17 @@ void VtkView::mousePressEvent(QMouseEvent* e) {
   pressPos_ = e->position().toPoint();
   dragged_ = false;
   switch (e->button()) {
-    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent); break;
-    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent); break;
-    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent); break;
-    default: break;
+    case Qt::LeftButton:
+      interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+      break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent);
+      break;
+    default:
+      break;
   }
 }
 
@@ -168,9 +180,14 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
       interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
       if (!dragged_) emit clicked(e->position().toPoint());
       break;
-    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent); break;
-    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent); break;
-    default: break;
+    case Qt::MiddleButton:
+      interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent);
+      break;
+    case Qt::RightButton:
+      interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
+      break;
+    default:
+      break;
   }
 }
 

@@ -25,7 +25,7 @@ namespace exo::widgets {
 /// One quantity on a chart. Any of the vectors may be empty (not drawn); non-empty vectors
 /// have exo::kCycleSamples values at 0, 1, ..., 100 % of the cycle.
 struct ChartCurve {
-  QString name;                 ///< "right hip", "left hip (assisted)", ...
+  QString name;  ///< "right hip", "left hip (assisted)", ...
   QColor color;
   std::vector<double> mean;     ///< population mean
   std::vector<double> sd;       ///< population SD (band = mean ± sd)

@@ -10,9 +10,9 @@
 
 #include "exo/kinematics.hpp"
 
+#include <vtkSmartPointer.h>
 #include <QColor>
 #include <QString>
-#include <vtkSmartPointer.h>
 
 #include <array>
 #include <memory>
@@ -44,10 +44,10 @@ struct SceneForce {
 /// One cable subsystem: its path points (exit point, via points, anchor) per kinematic frame,
 /// lab frame in m, and its tension per frame in N (≥ 0; empty = unknown, drawn neutral).
 struct SceneCable {
-  std::string name;        ///< "right hip", ...
+  std::string name;  ///< "right hip", ...
   Side side = Side::Right;
-  std::vector<Track> points;       ///< ordered from the backpack to the anchor
-  Eigen::VectorXd tension;         ///< N per frame
+  std::vector<Track> points;  ///< ordered from the backpack to the anchor
+  Eigen::VectorXd tension;    ///< N per frame
 };
 
 /// Force plate outline (4 corners, lab frame, m) and a label.

@@ -21,16 +21,16 @@ namespace exo::widgets {
 /// One row of the subject list.
 struct SubjectRow {
   SubjectInfo info;
-  QString trial;          ///< trial name or files
-  QString source;         ///< "marker-driven", "angle-driven"
-  QStringList warnings;   ///< from import and processing
+  QString trial;         ///< trial name or files
+  QString source;        ///< "marker-driven", "angle-driven"
+  QStringList warnings;  ///< from import and processing
 };
 
 /// One row of the anthropometry table (SI units; NaN = unknown).
 struct SegmentRow {
   QString segment;
-  double length = 0;   ///< m
-  double mass = 0;     ///< kg
+  double length = 0;       ///< m
+  double mass = 0;         ///< kg
   double comFraction = 0;  ///< COM distance from the proximal end / length
 };
 

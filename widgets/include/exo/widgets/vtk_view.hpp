@@ -8,8 +8,8 @@
 /// Thread contract: GUI thread only. All rendering happens inside paintGL(); call
 /// requestRender() (a plain update()) to get a new frame.
 
-#include <QOpenGLWidget>
 #include <vtkSmartPointer.h>
+#include <QOpenGLWidget>
 
 #include <functional>
 
