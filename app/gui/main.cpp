@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
   QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, [&](bool ok) {
     std::fprintf(stderr, "exosuit-workbench: %s after %.0f ms\n",
                  ok ? "population shown" : "no population", startup.nsecsElapsed() * 1e-6);
+    if (!ok)
+      std::fprintf(stderr, "exosuit-workbench: %s\n", w.stateText().toLocal8Bit().constData());
   });
   if (!opts->screenshot.isEmpty()) {
     QObject::connect(w.engine(), &exo::app::EngineClient::progress, &w,
