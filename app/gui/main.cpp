@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   w.show();
   QString population = opts->population;
   if (population.isEmpty() && opts->trials.isEmpty()) {
-    const auto found = exo::findDefaultPopulation(QCoreApplication::applicationFilePath().toStdString());
+    const auto found =
+        exo::findDefaultPopulation(QCoreApplication::applicationFilePath().toStdString());
     if (found) population = QString::fromStdString(*found);
   }
   bool started = false;
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
   QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, [&](bool ok) {
     std::fprintf(stderr, "exosuit-workbench: %s after %.0f ms\n",
                  ok ? "population shown" : "no population", startup.nsecsElapsed() * 1e-6);
+    if (!ok)
+      std::fprintf(stderr, "exosuit-workbench: %s\n", w.stateText().toLocal8Bit().constData());
   });
   if (!opts->screenshot.isEmpty()) {
     QObject::connect(w.engine(), &exo::app::EngineClient::progress, &w,
@@ -78,8 +81,10 @@ int main(int argc, char** argv) {
         QApplication::exit(saved ? (ok ? 0 : 2) : 1);
       });
     };
-    if (started) QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, shoot);
-    else QTimer::singleShot(0, &w, [shoot] { shoot(false); });
+    if (started)
+      QObject::connect(&w, &exo::app::MainWindow::populationSettled, &w, shoot);
+    else
+      QTimer::singleShot(0, &w, [shoot] { shoot(false); });
   }
   return QApplication::exec();
 }

@@ -18,6 +18,11 @@
 #include <memory>
 #include <vector>
 
+namespace exo {
+struct PopulationResult;
+struct CableResult;
+}  // namespace exo
+
 namespace exo::app {
 
 struct SubjectResult {
@@ -37,17 +42,22 @@ struct CurveGroup {
     std::vector<std::vector<double>> perSubject;  ///< index = subject; empty = not available
   };
   QString id, title, yLabel;
+  QString xLabel;  ///< empty = "% gait cycle"
   std::vector<Entry> entries;
 };
 
 struct PopulationSnapshot {
   quint64 requestId = 0;
-  QString source;       ///< folder or files loaded
-  QString designName;   ///< design file, or "default design"
+  QString source;      ///< folder or files loaded
+  QString designName;  ///< design file, or "default design"
   std::vector<SubjectResult> subjects;
   std::vector<CurveGroup> charts;
   QStringList warnings;
   double computeMs = 0;
+  /// The engine results the charts were copied from (for tests and exports; may be null).
+  std::shared_ptr<const exo::PopulationResult> population;
+  std::shared_ptr<const exo::CableResult> cables;
+  std::vector<int> cableIndex;  ///< per computed subject: column in `cables`, -1 = none
 };
 
 using SnapshotPtr = std::shared_ptr<const PopulationSnapshot>;

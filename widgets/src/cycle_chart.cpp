@@ -13,8 +13,10 @@
 #include <QLineSeries>
 #include <QMenu>
 #include <QPainter>
+#include <QScrollArea>
 #include <QSvgGenerator>
 #include <QTextStream>
+#include <QVBoxLayout>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -51,7 +53,7 @@ CycleChart::CycleChart(QWidget* parent) : QChartView(parent) {
   c->addAxis(ay_, Qt::AlignLeft);
   setChart(c);
   setRenderHint(QPainter::Antialiasing);
-  setMinimumSize(220, 160);
+  setMinimumSize(220, 210);
   setCursor(0);
 }
 
@@ -63,6 +65,7 @@ void CycleChart::setSpec(const ChartSpec& spec) {
   cursorSeries_ = nullptr;
   c->setTitle(spec.title);
   ay_->setTitleText(spec.yLabel);
+  ax_->setTitleText(spec.xLabel.isEmpty() ? QStringLiteral("% gait cycle") : spec.xLabel);
   double lo = 1e300, hi = -1e300;
   auto extend = [&](double v) {
     if (std::isfinite(v)) {
@@ -117,6 +120,9 @@ void CycleChart::setSpec(const ChartSpec& spec) {
       d.subject->attachAxis(ax_);
       d.subject->attachAxis(ay_);
     }
+    // One legend entry per curve: the subject line carries the name; the mean (dashed) only
+    // when there is no subject line. What dashed / solid mean is said once by the panel.
+    if (d.mean && d.subject) c->legend()->markers(d.mean).value(0)->setVisible(false);
     drawn_.push_back(d);
   }
   if (lo > hi) {
@@ -176,8 +182,8 @@ double CycleChart::percentAt(QPoint pos) const {
 }
 
 void CycleChart::mousePressEvent(QMouseEvent* e) {
-  if (e->button() == Qt::LeftButton && chart()->plotArea().contains(
-                                           chart()->mapFromScene(mapToScene(e->pos())))) {
+  if (e->button() == Qt::LeftButton &&
+      chart()->plotArea().contains(chart()->mapFromScene(mapToScene(e->pos())))) {
     emit timeClicked(percentAt(e->pos()));
     e->accept();
     return;
@@ -198,8 +204,8 @@ void CycleChart::contextMenuEvent(QContextMenuEvent* e) {
   QMenu menu(this);
   const QString base = spec_.id.isEmpty() ? QStringLiteral("chart") : spec_.id;
   menu.addAction(tr("Export CSV…"), this, [this, base] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Export CSV"), base + ".csv",
-                                                   tr("CSV (*.csv)"));
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Export CSV"), base + ".csv", tr("CSV (*.csv)"));
     if (!p.isEmpty()) exportCsv(p);
   });
   menu.addAction(tr("Export PNG…"), this, [this, base] {
@@ -272,7 +278,18 @@ bool CycleChart::exportSvg(const QString& path, QSize size) {
 }
 
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
-  grid_ = new QGridLayout(this);
+  // The charts sit in a vertically scrolling grid: each keeps a readable height however many
+  // quantities the engine delivers.
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* inner = new QWidget(scroll);
+  scroll->setWidget(inner);
+  outer->addWidget(scroll);
+  grid_ = new QGridLayout(inner);
   grid_->setContentsMargins(2, 2, 2, 2);
   grid_->setSpacing(2);
   placeholder_ = new QLabel(this);
@@ -291,6 +308,7 @@ CycleChart* ChartsPanel::chart(const QString& id) const {
 
 void ChartsPanel::setPlaceholder(const QString& text) {
   for (CycleChart* c : charts_) c->hide();
+  grid_->parentWidget()->setMinimumHeight(0);
   placeholder_->setText(text);
   placeholder_->show();
 }
@@ -303,11 +321,14 @@ void ChartsPanel::setCharts(const std::vector<ChartSpec>& specs) {
     charts_.pop_back();
   }
   while (charts_.size() < specs.size()) {
-    auto* c = new CycleChart(this);
+    auto* c = new CycleChart(grid_->parentWidget());
     connect(c, &CycleChart::timeClicked, this, &ChartsPanel::timeClicked);
     charts_.push_back(c);
   }
-  const int cols = specs.size() > 4 ? 3 : 2;
+  const int cols = 2;
+  const int rows = (static_cast<int>(specs.size()) + cols - 1) / cols;
+  // Readable charts: the grid is at least 215 px per row; the scroll area scrolls the rest.
+  grid_->parentWidget()->setMinimumHeight(rows * 215);
   for (std::size_t i = 0; i < specs.size(); ++i) {
     charts_[i]->setSpec(specs[i]);
     charts_[i]->setCursor(cursor_);
