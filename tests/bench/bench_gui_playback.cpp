@@ -7,13 +7,13 @@
 #include "exo/widgets/vtk_view.hpp"
 #include "main_window.hpp"
 
+#include <benchmark/benchmark.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTest>
-#include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
