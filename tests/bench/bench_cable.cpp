@@ -3,7 +3,9 @@
 // thesis population when the population stage can load it, else a synthetic ten-subject one.
 #include "../engine/test_cable_fixture.hpp"
 #include "exo/cable.hpp"
+#include "exo/pulley.hpp"
 #include "exo/sweep.hpp"
+#include "exo/synergy.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -67,6 +69,29 @@ void BM_OnePointMoved(benchmark::State& st) {
   st.SetLabel("10 subjects, hip R cable: geometry + tension + motor + mean/SD");
 }
 BENCHMARK(BM_OnePointMoved)->Unit(benchmark::kMicrosecond);
+
+// The whole drag update: one point moved → that cable for the population, then the pooled and
+// per-subject PCA of the six cable extensions and the pulley radii (what the GUI redraws).
+void BM_OnePointMovedWithSynergy(benchmark::State& st) {
+  auto pop = population();
+  CableEvaluator ev(pop);
+  Design d = defaultDesign();
+  ev.evaluate(d);
+  const int k = d.find(Joint::Hip, Side::Right);
+  SynergyAnalyzer analyzer;
+  PulleyOptions po;
+  int n = 0;
+  for (auto _ : st) {
+    d.subsystems[static_cast<std::size_t>(k)].anchor.c = 0.5 + 0.001 * (n++ % 100);
+    auto r = ev.evaluate(d, k);
+    const SynergyInput in = cableSynergyInput(*r, pop.get());
+    const SynergyResult& syn = analyzer.run(in, SynergyOptions{});
+    PulleyDesign pulleys = designPulleys(in, syn, po);
+    benchmark::DoNotOptimize(pulleys);
+  }
+  st.SetLabel("10 subjects: hip R cable + PCA (pooled + per subject) + pulley radii");
+}
+BENCHMARK(BM_OnePointMovedWithSynergy)->Unit(benchmark::kMicrosecond);
 
 void BM_OnePointMovedAnkle(benchmark::State& st) {
   CableEvaluator ev(population());
