@@ -12,9 +12,11 @@ cmake --build build -j "$JOBS"
 xvfb-run -a -s "-screen 0 1280x1024x24" \
   ctest --test-dir build --output-on-failure -j "$JOBS" --timeout 900
 
-# The readers and signal code once more with ASan + UBSan (engine only, no GUI).
+# The readers and signal code once more with ASan + UBSan (engine only, no GUI). Warnings are
+# enforced as errors by the release build above; under the sanitizers GCC 12 reports false
+# maybe-uninitialized warnings inside libstdc++ (<regex>), so they are not errors here.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEXO_SANITIZE=ON \
-  -DEXO_BUILD_GUI=OFF -DEXO_BUILD_BENCHMARKS=OFF -DEXO_WARNINGS_AS_ERRORS=ON
+  -DEXO_BUILD_GUI=OFF -DEXO_BUILD_BENCHMARKS=OFF -DEXO_WARNINGS_AS_ERRORS=OFF
 cmake --build build-asan -j "$JOBS" --target exo_sanitized_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L sanitize
