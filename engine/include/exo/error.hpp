@@ -33,6 +33,10 @@ class InputError : public std::runtime_error {
   std::string problem_;
 };
 
+/// Throws an InputError located at a frame (frame < 0: no frame) of a named input.
+[[noreturn]] void throwFrameError(const std::string& file, const std::string& field,
+                                  std::int64_t frame, const std::string& problem);
+
 /// Formats the location prefix used by InputError ("file:line 12: field 'x'").
 std::string formatLocation(const ErrorLocation& where);
 

@@ -35,15 +35,6 @@ CableWorkspacePtr makeCableWorkspace() {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& field, std::int64_t frame,
-                       const std::string& problem) {
-  ErrorLocation w;
-  w.file = file;
-  w.field = field;
-  w.frame = frame;
-  throw InputError(w, problem);
-}
-
 double lateralSign(Side s) {
   return s == Side::Right ? 1.0 : -1.0;
 }
@@ -91,8 +82,8 @@ CableFrameData evaluateCable(const CableSubject& subject, const CableSubsystem& 
   ws.local[static_cast<std::size_t>(n) - 1] = localPoint(leg, c.side, c.anchor);
   for (int k = 0; k < n; ++k)
     if (!ws.local[static_cast<std::size_t>(k)].local.allFinite())
-      fail(subject.id, field, -1,
-           "point " + std::to_string(k) + " cannot be placed (heel marker missing?)");
+      throwFrameError(subject.id, field, -1,
+                      "point " + std::to_string(k) + " cannot be placed (heel marker missing?)");
 
   // Lab positions: P = o + R s, one fused vector loop per axis.
   for (int k = 0; k < n; ++k) {
@@ -116,9 +107,9 @@ CableFrameData evaluateCable(const CableSubject& subject, const CableSubsystem& 
     ws.seg = (u[0].square() + u[1].square() + u[2].square()).sqrt();
     Eigen::Index worst = 0;
     if (!(ws.seg.minCoeff(&worst) > 1e-9))
-      fail(subject.id, field, static_cast<std::int64_t>(worst),
-           "zero-length cable segment between points " + std::to_string(q) + " and " +
-               std::to_string(q + 1) + " (or a non-finite pose)");
+      throwFrameError(subject.id, field, static_cast<std::int64_t>(worst),
+                      "zero-length cable segment between points " + std::to_string(q) + " and " +
+                          std::to_string(q + 1) + " (or a non-finite pose)");
     ws.length += ws.seg;
     ws.seg = ws.seg.inverse();
     u[0] *= ws.seg;

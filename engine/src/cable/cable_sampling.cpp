@@ -11,15 +11,6 @@ namespace exo {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& field, std::int64_t frame,
-                       const std::string& problem) {
-  ErrorLocation w;
-  w.file = file;
-  w.field = field;
-  w.frame = frame;
-  throw InputError(w, problem);
-}
-
 /// Fractional frame position of time t.
 struct FramePos {
   int i0 = 0, i1 = 0;
@@ -30,9 +21,10 @@ FramePos locate(const Kinematics& k, double t, const std::string& id, const char
   const double f = (t - k.startTime) * k.rate;
   const double last = k.frameCount - 1;
   if (!(f >= -1e-6 && f <= last + 1e-6))
-    fail(id, what, static_cast<std::int64_t>(std::floor(f)),
-         "time " + std::to_string(t) + " s lies outside the kinematics (" +
-             std::to_string(k.frameCount) + " frames at " + std::to_string(k.rate) + " Hz)");
+    throwFrameError(id, what, static_cast<std::int64_t>(std::floor(f)),
+                    "time " + std::to_string(t) + " s lies outside the kinematics (" +
+                        std::to_string(k.frameCount) + " frames at " + std::to_string(k.rate) +
+                        " Hz)");
   FramePos p;
   const double fc = std::clamp(f, 0.0, last);
   p.i0 = static_cast<int>(std::floor(fc));
@@ -93,12 +85,12 @@ CycleSamples lowPassCycle(const CycleSamples& x, double rate, double cutoff) {
 
 CableSubject sampleCableSubject(const CableSubjectInput& in) {
   const std::string& id = in.subject.id;
-  if (in.kinematics == nullptr) fail(id, "kinematics", -1, "no kinematics given");
+  if (in.kinematics == nullptr) throwFrameError(id, "kinematics", -1, "no kinematics given");
   const Kinematics& k = *in.kinematics;
-  if (!(in.subject.height > 0)) fail(id, "height", -1, "subject height is required (m)");
-  if (!(k.rate > 0) || k.frameCount < 2) fail(id, "kinematics", -1, "empty kinematics");
+  if (!(in.subject.height > 0)) throwFrameError(id, "height", -1, "subject height is required (m)");
+  if (!(k.rate > 0) || k.frameCount < 2) throwFrameError(id, "kinematics", -1, "empty kinematics");
   const double t0 = in.stride.start, t1 = in.stride.end;
-  if (!(t1 > t0)) fail(id, "stride", -1, "stride end must follow its start");
+  if (!(t1 > t0)) throwFrameError(id, "stride", -1, "stride end must follow its start");
 
   CableSubject s;
   s.id = id;
@@ -129,11 +121,12 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
     for (int g = 0; g < 4; ++g) {
       const SegmentTrack& tr = k.segment(ids[static_cast<std::size_t>(g)]);
       if (static_cast<int>(tr.R.size()) != k.frameCount || tr.origin.rows() != k.frameCount)
-        fail(id, segmentName(ids[static_cast<std::size_t>(g)]), -1,
-             "segment track does not cover every kinematic frame");
+        throwFrameError(id, segmentName(ids[static_cast<std::size_t>(g)]), -1,
+                        "segment track does not cover every kinematic frame");
       leg.length[static_cast<std::size_t>(g)] = tr.length;
       if (g > 0 && !(tr.length > 0))
-        fail(id, segmentName(ids[static_cast<std::size_t>(g)]), -1, "segment length must be > 0");
+        throwFrameError(id, segmentName(ids[static_cast<std::size_t>(g)]), -1,
+                        "segment length must be > 0");
     }
     Vec3 heelSum = Vec3::Zero(), hipSum = Vec3::Zero();
     const Track& heel = k.leg(side).heel;
@@ -146,7 +139,8 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
         const Eigen::Matrix3d R = rotationAt(tr, p);
         const Vec3 o = rowAt(tr.origin, p);
         if (!R.allFinite() || !o.allFinite())
-          fail(id, segmentName(ids[static_cast<std::size_t>(g)]), p.i0, "pose is not finite");
+          throwFrameError(id, segmentName(ids[static_cast<std::size_t>(g)]), p.i0,
+                          "pose is not finite");
         SegmentSamples& S = leg.seg[static_cast<std::size_t>(g)];
         for (int r = 0; r < 3; ++r) {
           S.o[static_cast<std::size_t>(r)][i] = o[r];
@@ -187,9 +181,10 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
           in.cycleMoments[static_cast<std::size_t>(side)][static_cast<std::size_t>(j)];
       if (mc.size() != 0) {
         if (mc.size() != kCycleSamples)
-          fail(id, field, -1, "cycle moments need " + std::to_string(kCycleSamples) + " values");
+          throwFrameError(id, field, -1,
+                          "cycle moments need " + std::to_string(kCycleSamples) + " values");
         for (int i = 0; i < kCycleSamples; ++i) {
-          if (!std::isfinite(mc[i])) fail(id, field, i, "moment is not finite");
+          if (!std::isfinite(mc[i])) throwFrameError(id, field, i, "moment is not finite");
           out[i] = mc[i];
         }
       } else if (m.size() == 0) {
@@ -198,11 +193,12 @@ CableSubject sampleCableSubject(const CableSubjectInput& in) {
         s.notes.push_back(field + " not given: zero");
         continue;
       } else {
-        if (m.size() != k.frameCount) fail(id, field, -1, "one value per kinematic frame expected");
+        if (m.size() != k.frameCount)
+          throwFrameError(id, field, -1, "one value per kinematic frame expected");
         for (int i = 0; i < kCycleSamples; ++i) {
           const FramePos p = locate(k, t0 + s.duration * i / (kCycleSamples - 1), id, "stride");
           const double v = (1 - p.a) * m[p.i0] + p.a * m[p.i1];
-          if (!std::isfinite(v)) fail(id, field, p.i0, "moment is not finite");
+          if (!std::isfinite(v)) throwFrameError(id, field, p.i0, "moment is not finite");
           out[i] = v;
         }
       }

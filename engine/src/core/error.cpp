@@ -16,4 +16,13 @@ InputError::InputError(ErrorLocation where, const std::string& problem)
       where_(std::move(where)),
       problem_(problem) {}
 
+void throwFrameError(const std::string& file, const std::string& field, std::int64_t frame,
+                     const std::string& problem) {
+  ErrorLocation w;
+  w.file = file;
+  w.field = field;
+  w.frame = frame;
+  throw InputError(std::move(w), problem);
+}
+
 }  // namespace exo
